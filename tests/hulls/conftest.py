@@ -5,17 +5,23 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-#: public hull files of the project's reference folder (not shipped to users)
-SHARED_HULLS = Path("/work/shared/hulls")
+import hulls
+
+#: the hull library's data folder: each hull's original geometry file ships, with its
+#: licence note, in ``<name>/source/``
+HULL_DATA = Path(hulls.__file__).resolve().parent / "data"
 
 
 @pytest.fixture
-def shared_hull():
-    """Path to a file under /work/shared/hulls, or skip when the folder is absent."""
+def hull_source():
+    """Path to a shipped source geometry file, ``"<hull>/<file>"`` ->
+    ``hulls/data/<hull>/source/<file>``. The files are part of the product: a missing one
+    fails the test (it is never skipped)."""
     def get(relative: str) -> Path:
-        p = SHARED_HULLS / relative
-        if not p.is_file():
-            pytest.skip(f"reference hull file {p} not available")
+        name, _, filename = relative.partition("/")
+        p = HULL_DATA / name / "source" / filename
+        assert p.is_file(), f"shipped hull source {p} is missing"
+        assert (p.parent / "LICENSE-NOTE.md").is_file(), f"{p.parent} ships no LICENSE-NOTE.md"
         return p
     return get
 

@@ -138,10 +138,10 @@ def test_gdf_truncated_file(tmp_path):
 
 
 # ---------------------------------------------------------------- reference files
-def test_tanker246_gdf(shared_hull):
+def test_tanker246_gdf(hull_source):
     # README: half hull (ISY = 1), wetted surface, origin on the waterline;
     # V = 92,312 m^3 (WAMIT 92,309), Awp 10,221 m^2, Cb 0.816, LCB 3.93 m forward
-    m = read_gdf(shared_hull("tanker246/tanker246.gdf"))
+    m = read_gdf(hull_source("tanker246/tanker246.gdf"))
     assert np.allclose(m.bounds[:, 2], [-10.0, 0.0])
     fixed = repair(m)       # closes a 0.14 m crack between two panel patches at x = 116.8 m
     closed = close_deck(fixed, z=0.0)
@@ -160,10 +160,10 @@ def test_tanker246_gdf(shared_hull):
     assert particulars(deep, draft=10.0, lpp=246.0).volume == pytest.approx(p.volume, rel=1e-12)
 
 
-def test_dtc_stl(shared_hull):
+def test_dtc_stl(hull_source):
     # README (full scale, 1:59.407): V 173,398 m^3, LCB 174.06 m from AP, Awp 15,314 m^2,
     # KB 7.99 m, BMt 16.9 m; x = 0 at AP so midship is at x = 177.5 m
-    m = load_mesh(shared_hull("dtc/DTC-scaled.stl.gz")).scaled(59.407)
+    m = load_mesh(hull_source("dtc/DTC-scaled.stl.gz")).scaled(59.407)
     assert check_mesh(m).ok
     p = particulars(m, draft=14.5, lpp=355.0, x_midship=177.5)
     assert p.volume == pytest.approx(173398.0, rel=1e-3)
@@ -173,9 +173,9 @@ def test_dtc_stl(shared_hull):
     assert p.bm_t == pytest.approx(16.9, abs=0.05)
 
 
-def test_kcs_stl_needs_repair_and_flip(shared_hull):
+def test_kcs_stl_needs_repair_and_flip(hull_source):
     # README: 2 boundary edges and non-manifold edges; z inverted (deck at z = -19)
-    m = load_mesh(shared_hull("kcs/KCS.stl"))
+    m = load_mesh(hull_source("kcs/KCS.stl"))
     assert not check_mesh(m).ok
     fixed, report = repair(m, return_report=True)
     assert report.watertight and check_mesh(fixed).ok

@@ -111,10 +111,10 @@ def test_mgf_parse_error(tmp_path):
 
 
 # ---------------------------------------------------------------- reference files
-def test_s175_mgf(shared_hull):
+def test_s175_mgf(hull_source):
     # README: 24 stations (station 24 at file x = -87.5 is the FP), sections to z = 11 m;
     # V = 24,015 m^3, Cb 0.569, Cwp 0.709, LCB 2.547 m aft of midship, KB 5.207 m.
-    o = read_mgf(shared_hull("s175/s175_offsets.mgf"))
+    o = read_mgf(hull_source("s175/s175_offsets.mgf"))
     assert len(o.sections) == 24 and o.lpp == 175.0
     assert o.stations_x[-1] == pytest.approx(87.5)                 # FP forward
     assert o.top_z == pytest.approx(11.0)
@@ -132,9 +132,9 @@ def test_s175_mgf(shared_hull):
     assert particulars(deep, draft=9.5, lpp=175.0).volume == pytest.approx(p.volume, rel=2e-3)
 
 
-def test_supply_mgf(shared_hull):
+def test_supply_mgf(hull_source):
     # README: 41 stations, sections to z = 14 m; V = 6,209 m^3, Cb 0.651 at T = 6 m
-    o = read_mgf(shared_hull("supply/supply_offsets.mgf"))
+    o = read_mgf(hull_source("supply/supply_offsets.mgf"))
     assert len(o.sections) == 41 and o.lpp == pytest.approx(82.8)
     m = o.loft(n_stations=80, n_girth=40)
     assert check_mesh(m).ok

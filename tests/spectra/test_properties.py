@@ -4,11 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings  # a test dependency: missing, it fails, never skips
+from hypothesis import strategies as st
 from scipy import integrate
-
-hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
 
 from spectra import Cos2s, CosN, Jonswap, wave_frequency, wave_number  # noqa: E402
 

@@ -1,11 +1,13 @@
 """IACS Rec. 34 North Atlantic scatter table vs the IMO C1 weights (criteria.md section 8)."""
 
 import math
+import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import spectra
 from spectra import north_atlantic_scatter
 
 # criteria.md section 8: W_i for Tz = 3.5 ... 18.5 s (reference data of the test).
@@ -36,9 +38,20 @@ def test_tz_marginals_are_imo_weights():
     np.testing.assert_allclose(lam, IMO_C1_LENGTHS, atol=5e-3)
 
 
-def test_packaged_copy_matches_shared_source():
-    shared = Path("/work/shared/data/iacs-rec34-north-atlantic.csv")
-    if not shared.exists():
-        pytest.skip("shared reference data not available")
-    packaged = Path(__file__).parents[2] / "spectra" / "data" / shared.name
-    assert packaged.read_bytes() == shared.read_bytes()
+def test_table_is_read_from_the_shipped_file():
+    # The table is part of the product: the file ships in the package (package data), with
+    # its licence note, and the loader reads that file and nothing else. A missing file fails.
+    data = Path(spectra.__file__).resolve().parent / "data"
+    shipped = data / "iacs-rec34-north-atlantic.csv"
+    assert shipped.is_file(), f"{shipped} is not shipped"
+    assert (data / "LICENSE-NOTE.md").is_file(), f"{data} ships no LICENSE-NOTE.md for the IACS table"
+    pyproject = tomllib.loads((Path(__file__).parents[2] / "pyproject.toml").read_text(encoding="utf-8"))
+    assert "data/*" in pyproject["tool"]["setuptools"]["package-data"]["spectra"]
+    # the loader's rows are the file's rows (first data row: Hs 0.5 m)
+    rows = [line for line in shipped.read_text(encoding="utf-8").splitlines()
+            if line.strip() and not line.startswith("#")][1:]
+    first = np.array([float(v) for v in rows[0].split(",")])
+    table = north_atlantic_scatter()
+    assert len(rows) == table.hs.size
+    np.testing.assert_array_equal(table.occurrence[0], first[1:])
+    assert table.hs[0] == first[0]

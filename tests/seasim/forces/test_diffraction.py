@@ -66,13 +66,14 @@ def test_towed_ship_sees_the_encounter_frequency(box_ship):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not DATABASE.is_file(), reason="KCS 3k radiation database not built (seasim bem kcs)")
 @pytest.mark.parametrize("lam_ratio, heading_deg", [(1.0, 180.0), (1.2, 60.0)])
 def test_linear_fk_coefficients_reproduce_the_nonlinear_kernel(lam_ratio, heading_deg):
     from seasim.radiation.database import read_database
     from seasim.scenario.model import ShipSpec
     from seasim.ship import ship_from_spec
 
+    # the database is part of the product: a missing one is a failure, not a skip
+    assert DATABASE.is_file(), f"{DATABASE.name} is not shipped (build it with tools/build_bem_databases.py kcs)"
     ds = read_database(DATABASE)
     ship = ship_from_spec(ShipSpec(hull="kcs", resolution="3k", loading="design"))
     heading = math.radians(heading_deg)

@@ -36,8 +36,8 @@ def test_shipped_database_matches_a_fresh_computation(name):
     # thousand times below any physical change (a 1 mm draft change moves A33 by ~1e-4).
     from hulls.library import load_hull
     path = shipped_dir() / f"{name}-3k.h5"
-    if not path.is_file():
-        pytest.skip(f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name})")
+    # the databases are part of the product: a missing one is a failure, not a skip
+    assert path.is_file(), f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name})"
     shipped = read_database(path)
     hull = load_hull(name, shipped.attrs["resolution"])
     lc, cog = _loading_cog(hull)

@@ -17,10 +17,11 @@ G = 9.80665
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not DATABASE.is_file(), reason="KCS 3k radiation database not built (seasim bem kcs)")
 def test_kcs_roll_decay_period_with_radiation_memory():
     from seasim.radiation.database import read_database
 
+    # the database is part of the product: a missing one is a failure, not a skip
+    assert DATABASE.is_file(), f"{DATABASE.name} is not shipped (build it with tools/build_bem_databases.py kcs)"
     ds = read_database(DATABASE)
     ship = ship_from_spec(ShipSpec(hull="kcs", resolution="3k", loading="design"))
     zeta = 0.02

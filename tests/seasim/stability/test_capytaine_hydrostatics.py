@@ -13,12 +13,11 @@ import importlib.util
 import sys
 from pathlib import Path
 
+import capytaine  # noqa: F401  (a dependency of seasim: a missing one fails, never skips)
 import pytest
 
-pytest.importorskip("capytaine")
-
-from seasim.scenario import ShipSpec  # noqa: E402
-from seasim.ship import ship_from_spec  # noqa: E402
+from seasim.scenario import ShipSpec
+from seasim.ship import ship_from_spec
 
 _TOOL = Path(__file__).resolve().parents[3] / "tools" / "compare_capytaine_hydrostatics.py"
 _spec = importlib.util.spec_from_file_location("compare_capytaine_hydrostatics", _TOOL)

@@ -8,9 +8,9 @@ here (observed -0.12 % DTC, -0.14 % KCS, -0.08 % S175, +0.003 % tanker246).  Tol
 
 import pytest
 
-hull_library = pytest.importorskip("hulls.library")
-
-from seasim.statics import calm_water_hydrostatics  # noqa: E402
+# the hull library is part of the product: an import failure fails the test, not a skip
+import hulls.library as hull_library
+from seasim.statics import calm_water_hydrostatics
 
 
 @pytest.mark.parametrize("name", ["dtc", "kcs", "s175", "tanker246"])
