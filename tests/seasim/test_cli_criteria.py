@@ -1,6 +1,7 @@
 """``seasim criteria`` through seasim.cli.main: JSON content, errors, plot."""
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -40,10 +41,43 @@ def test_plot(tmp_path, capsys):
     assert d["plot"].endswith("ince_strutt.png")
 
 
-def test_scenario_is_not_yet_supported(capsys):
-    assert cli.main(["criteria", "ship.toml"]) == 2
+def test_scenario_mode_is_the_quick_mode_fed_by_the_hull(capsys):
+    # Scenario mode computes GM_0 and GM_min/GM_max on each check's wave from the hull, then
+    # runs the same ABS criteria as the quick mode. Fed the hull's own numbers (GM triple of
+    # both checks, B, L, the scenario's speed, the first check's wave height), the quick mode
+    # must give the same Mathieu (p, q), damping, thresholds and verdict for both checks.
+    from hulls.library import load_hull
+
+    scenario = Path(__file__).resolve().parents[2] / "scenarios" / "kcs_head_seas.toml"
+    assert cli.main(["criteria", str(scenario), "--abs", "--json"]) == 0
+    hull_mode = json.loads(capsys.readouterr().out)
+    assert hull_mode["service_speed_kn"] == pytest.approx(10.0)       # [run] speed_kn of the scenario
+    first, second = (c for c in hull_mode["abs"]["checks"])
+    m1, m2 = first["mathieu"], second["mathieu"]
+    assert m1["gm_calm"] == pytest.approx(hull_mode["ship"]["km_t_m"] - hull_mode["ship"]["kg_m"], abs=1e-9)
+    hull = load_hull("kcs", "3k")
+    assert first["wave_length"] == pytest.approx(hull.lpp)             # first check: lambda = L
+    quick = ["criteria", "--json", "--abs", "--gm-calm", repr(m1["gm_calm"]),
+             "--gm-min", repr(m1["gm_min"]), "--gm-max", repr(m1["gm_max"]),
+             "--gm-min-second", repr(m2["gm_min"]), "--gm-max-second", repr(m2["gm_max"]),
+             "--beam", repr(hull.beam), "--length", repr(hull.lpp), "--speed-kn", "10",
+             "--wave-height", repr(first["wave_height"])]
+    assert cli.main(quick) == 0
+    quick_mode = json.loads(capsys.readouterr().out)
+    assert quick_mode["susceptible"] == hull_mode["abs"]["susceptible"]
+    assert len(quick_mode["checks"]) == 2
+    for h, q in zip(hull_mode["abs"]["checks"], quick_mode["checks"]):
+        assert q["wave_length"] == pytest.approx(h["wave_length"], rel=1e-12)
+        for key in ("p", "q", "delta_bar", "omega_e"):
+            assert q["mathieu"][key] == pytest.approx(h["mathieu"][key], rel=1e-12), key
+        assert q["threshold"] == pytest.approx(h["threshold"], rel=1e-9)
+        assert q["susceptible"] == h["susceptible"]
+
+
+def test_missing_scenario_file_is_a_clear_error(tmp_path, capsys):
+    assert cli.main(["criteria", str(tmp_path / "ship.toml")]) == 2
     err = capsys.readouterr().err
-    assert "stability module" in err and "--gm-calm" in err
+    assert "scenario file not found" in err and "ship.toml" in err and "--gm-calm" in err
 
 
 def test_missing_quick_mode_values(capsys):
