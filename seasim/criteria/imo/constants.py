@@ -7,7 +7,8 @@ authority"); the Circular itself was not available while this was written. The t
 check what can be checked: the W_i sum to 1 and equal the T_z marginals of the IACS
 Rec. 34 North Atlantic scatter table (``spectra.north_atlantic_scatter``), and the
 lambda_i follow from lambda = g (1.0864 T_z)^2 / (2 pi) with T_z the table's bin centres.
-The H_i cannot be checked here.
+The H_i are 1.4 times the mean Hs of each T_z column
+of that table (cases 1-15, to their 3 decimals; case 16's column is too sparse).
 
 **Check of 2026-12-17 (issue 4, second check).** The search tool was asked for the
 Circular and its explanatory notes (MSC.1/Circ.1652, 2023): it found their title pages
@@ -106,7 +107,7 @@ WAVE_CASE_LENGTH = np.array([
     22.574, 37.316, 55.743, 77.857, 103.655, 133.139, 166.309, 203.164,
     243.705, 287.931, 335.843, 387.440, 442.723, 501.691, 564.345, 630.684])
 
-#: H_i, m (as tabulated; not checkable here)
+#: H_i, m (as tabulated; tested against 1.4 x the table's mean Hs at each T_z)
 WAVE_CASE_HEIGHT = np.array([
     0.700, 0.990, 1.715, 2.589, 3.464, 4.410, 5.393, 6.351,
     7.250, 8.080, 8.841, 9.539, 10.194, 10.739, 11.241, 11.720])
