@@ -219,9 +219,41 @@ def test_bad_inputs_name_the_field():
                                 damping=_fraction_damping(0.02, 0.35), settings=QUICK)
 
 
-def test_regular_significant_model_runs_one_wave_per_sea_state():
-    r = _c2(_synthetic_table(eps=0.1), QUICK.replace(wave_model="regular_significant"))
-    assert 0.0 <= r.c2 <= 1.0 and any("regular wave" in n for n in r.notes)
+def test_regular_significant_c2_is_the_floquet_prediction_cell_by_cell():
+    # A known answer: with GZ = (1 - eps A cos(2 pi x_c / L)) phi (linear in heel and in the
+    # wave) and one regular wave per sea state, each run is the damped Mathieu equation
+    # x'' + 2 d x' + (P + q cos tau) x = 0 in tau = omega_e t, P = (omega_phi / omega_e)^2,
+    # q = -eps a P, d = zeta omega_phi / omega_e, a = 2 sigma_eff of the cell. Released at
+    # 5 deg, it passes 25 deg within the duration when the Floquet growth over the run,
+    # g = mu omega_e duration, exceeds ln 5. C2 must be the Floquet sum of the weights of
+    # those cells. The ratio of the peak roll to 5 deg e^(mu t) depends on the release
+    # (rest, not the growing mode) and the phase in the period: cells with |g - ln 5| < 1
+    # are left open (measured: misses only for |g - ln 5| < 0.85); every other cell's
+    # verdict must be Floquet's, and C2 must lie between the sums without and with the
+    # open cells (3600 s runs make that band 0.05 % of C2).
+    eps, w, zeta = 0.1, 0.35, 0.02
+    settings = QUICK.replace(wave_model="regular_significant", duration=3600.0)
+    r = _c2(_synthetic_table(eps=eps, linear=True), settings, zeta=zeta, w=w)
+    assert any("regular wave" in n for n in r.notes)
+    sc = north_atlantic_scatter()
+    sure = open_ = 0.0
+    for t in r.terms:
+        assert t.clamped_fraction == 0.0                  # the wave stays inside the GZ table
+        exceeded = {(h, tz) for h, tz, _, _ in t.exceeding}
+        for i, j in zip(*np.nonzero(sc.occurrence)):
+            wave = regular_effective_wave(sc.hs[i], sc.tz[j], L)
+            we = abs(encounter_frequencies(wave, t.speed, t.heading)[0][0])
+            P = (w / we) ** 2
+            g = damped_growth_exponent(P, -eps * wave.amp_c[0] * P, zeta * w / we) * we * settings.duration
+            margin = g - math.log(C.ROLL_LIMIT / settings.initial_roll)
+            if abs(margin) < 1.0:
+                open_ += sc.occurrence[i, j]
+                continue
+            assert ((sc.hs[i], sc.tz[j]) in exceeded) == (margin > 0), (t.label, sc.hs[i], sc.tz[j], g)
+            sure += sc.occurrence[i, j] if margin > 0 else 0.0
+    lo, hi = sure / sc.total / 7, (sure + open_) / sc.total / 7
+    assert lo > C.R_PR2 and hi - lo < 1e-3 * lo          # the prediction is sharp
+    assert lo <= r.c2 <= hi
 
 
 # --- library hulls ----------------------------------------------------------------------------
