@@ -18,7 +18,7 @@ def test_local_workers_and_dask_localcluster_give_bit_identical_files(box_scenar
 
     The Dask worker is in-process (processes=False, one thread): the client/scheduler/worker
     path is the one a tcp:// cluster uses; the spawn pool covers the process boundary."""
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a test dependency (dask[distributed]): missing, it fails, never skips
     local = run_ensemble(box_scenario, n_realisations=3, output=tmp_path / "local.h5", workers=2, progress=False)
     assert local.ran == 3 and not local.failed
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cl:
