@@ -3,7 +3,10 @@
 Realisation i uses the scenario's ``[sea] seed`` and ``realisation = i``. Local worker
 processes by default (``--workers K``), or a Dask cluster (``--scheduler tcp://HOST:PORT``).
 The file is written one realisation at a time; run the same command again to resume a
-killed run (``--no-resume`` starts afresh). Read it with ``seasim stats FILE``.
+killed run (``--no-resume`` starts afresh); a resume also retries realisations that
+failed (an error or a numerical failure; a capsize is a result and is kept). Read the
+file with ``seasim stats FILE``. Exit status: 0 when every realisation has a result, 1
+when any failed (listed with their errors), 2 for bad input.
 """
 
 from __future__ import annotations
@@ -50,10 +53,27 @@ def run(args) -> int:
     print(f"{report.path}: {report.ran} realisations run now, {report.already_done} found complete, "
           f"{len(report.failed)} failed; {report.backend} backend, {report.workers} workers, "
           f"{report.wall_time:.1f} s")
+    events: dict = {}
+    for e in report.events.values():
+        events[e] = events.get(e, 0) + 1
+    if events:
+        print("  end events of the realisations run now: " + ", ".join(f"{k} {v}" for k, v in sorted(events.items())))
     for name in report.discarded:
         print(f"  redone: {name} (damaged by an earlier kill: data missing or CRC mismatch)")
-    for (c, i), err in sorted(report.failed.items()):
-        print(f"  failed: condition {c} realisation {i}: {err}", file=sys.stderr)
+    for name in report.retried:
+        print(f"  retried: {name} (failed in an earlier run)")
+    if report.failed:
+        by_error: dict = {}
+        for (c, i), err in sorted(report.failed.items()):
+            by_error.setdefault(err.splitlines()[0][:300] if err else "?", []).append(f"{c}/{i}" if report.n_conditions > 1
+                                                                                     else str(i))
+        head = ("every realisation failed" if report.all_failed else
+                f"{len(report.failed)} of {report.ran} realisations failed")
+        print(f"seasim ensemble: {head}; they are kept in the file with their error and retried when the same "
+              "command is run again:", file=sys.stderr)
+        for err, which in by_error.items():
+            print(f"  realisations {', '.join(which)}: {err}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -49,10 +49,11 @@ class LocalProcesses:
         return self._pool.submit(fn, arg)
 
     @staticmethod
-    def wait_one(futures):
+    def wait_one(futures, timeout=None):
+        """(done, rest): at least one done, or none after ``timeout`` s."""
         from concurrent.futures import FIRST_COMPLETED, wait
 
-        done, rest = wait(futures, return_when=FIRST_COMPLETED)
+        done, rest = wait(futures, timeout=timeout, return_when=FIRST_COMPLETED)
         return done, rest
 
     @staticmethod
@@ -63,11 +64,14 @@ class LocalProcesses:
         self._pool.shutdown(wait=not cancel, cancel_futures=cancel)
 
 
+CONNECT_TIMEOUT_S = 10.0  # how long to wait for a Dask scheduler before giving up
+
+
 class DaskScheduler:
     """A dask.distributed Client on ``address`` ("tcp://HOST:PORT"); slots = the cluster's threads."""
 
     def __init__(self, address: str):
-        if not isinstance(address, str) or "://" not in address:
+        if not isinstance(address, str) or "://" not in address or not address.split("://", 1)[1]:
             raise EnsembleInputError("scheduler", address, "an address like 'tcp://HOST:PORT'",
                                      "Give the Dask scheduler's address (dask scheduler prints it).")
         try:
@@ -75,7 +79,12 @@ class DaskScheduler:
         except ImportError:  # pragma: no cover - depends on the install
             raise EnsembleInputError("scheduler", address, "dask.distributed installed",
                                      "Install the extra: pip install 'seasim[distributed]'.") from None
-        self._client = Client(address, timeout=30)
+        try:
+            self._client = Client(address, timeout=CONNECT_TIMEOUT_S)
+        except (OSError, TimeoutError) as exc:
+            raise EnsembleInputError("scheduler", address, f"a Dask scheduler answering within {CONNECT_TIMEOUT_S:g} s",
+                                     "Start one (dask scheduler prints its address) or check host and port; "
+                                     f"nothing was run or written. ({type(exc).__name__})") from None
         info = self._client.scheduler_info()
         self.workers = max(1, sum(w.get("nthreads", 1) for w in info.get("workers", {}).values()))
 
@@ -84,10 +93,13 @@ class DaskScheduler:
         return self._client.submit(fn, arg, pure=False)
 
     @staticmethod
-    def wait_one(futures):
+    def wait_one(futures, timeout=None):
         from distributed import wait
 
-        done, rest = wait(list(futures), return_when="FIRST_COMPLETED")
+        try:
+            done, rest = wait(list(futures), timeout=timeout, return_when="FIRST_COMPLETED")
+        except TimeoutError:
+            return set(), set(futures)
         return set(done), set(rest)
 
     @staticmethod

@@ -27,12 +27,14 @@ from __future__ import annotations
 
 import json
 import math
-import zlib
+import os
 from pathlib import Path
 
 import numpy as np
 
-from seasim.ensemble.errors import EnsembleFileMismatch
+from seasim.ensemble.errors import EnsembleFileMismatch, EnsembleInputError
+from seasim.statistics.ensemble_file import EnsembleFileError, crc32_of, open_ensemble
+from seasim.statistics.survival import ERROR_EVENTS
 
 LAYOUT = "seasim-ensemble-1"
 STAGING = "_staging"
@@ -47,6 +49,66 @@ def _versions() -> str:
 
     return json.dumps({"seasim": seasim.__version__, "numpy": np.__version__, "numba": numba.__version__,
                        "h5py": h5py.__version__})
+
+
+def check_output_path(path) -> Path:
+    """Refuse, before anything runs, an output that is a directory or lies where nothing can be written."""
+    path = Path(path)
+    if path.is_dir():
+        raise EnsembleInputError("-o/--output", str(path), "an HDF5 file path, not a directory",
+                                 f"Give a file name, e.g. -o {path / 'ensemble.h5'}.")
+    parent = path.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise EnsembleInputError("-o/--output", str(path), "a path under a directory",
+                                 f"{parent} is a file; choose another output.")
+    if not os.access(parent, os.W_OK | os.X_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        where = path if path.exists() else parent
+        raise EnsembleInputError("-o/--output", str(path), "a location this user can write",
+                                 f"{where} is not writable: choose another -o.")
+    return path
+
+
+class EnsembleLock:
+    """An exclusive lock on ``<output>.lock`` (``fcntl.flock``) held while an ensemble writes.
+
+    The operating system releases it when the process ends, however it ends, so a killed
+    run never blocks the next; the file holds the holder's pid and command for the message
+    a second writer gets.
+    """
+
+    def __init__(self, path):
+        self.path = Path(str(path) + ".lock")
+        self._fd: int | None = None
+
+    def __enter__(self):
+        import fcntl
+        import sys
+
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 400, 0).decode(errors="replace").strip() or "another process"
+            os.close(fd)
+            raise EnsembleInputError("-o/--output", str(self.path)[:-5], "a file no other ensemble is writing",
+                                     f"It is being written by {holder}. Wait for that run to end, or give "
+                                     "another -o.") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()} ({' '.join(sys.argv)[:200]})".encode(), 0)
+        self._fd = fd
+        return self
+
+    def __exit__(self, *exc):
+        if self._fd is not None:
+            try:
+                self.path.unlink()
+            except OSError:
+                pass
+            os.close(self._fd)
+            self._fd = None
+        return False
 
 
 def realisation_path(condition_index: int, realisation: int, n_conditions: int) -> str:
@@ -66,9 +128,21 @@ class EnsembleStore:
         self.path = Path(path)
         self.n_conditions = len(conditions)
         self.discarded: list[str] = []
+        self.retried: list[str] = []
         conditions_json = json.dumps(conditions, sort_keys=True)
         if resume and self.path.exists():
-            with h5py.File(self.path, "a", libver="latest") as f:
+            try:
+                f = open_ensemble(self.path, "a")
+            except EnsembleFileError as exc:
+                raise EnsembleFileError(str(self.path), "not readable as HDF5 (truncated or overwritten)",
+                                        "an ensemble file to resume",
+                                        "Delete it, or pass --no-resume to start afresh (its realisations "
+                                        f"are lost either way). ({exc.received})") from None
+            with f:
+                if f.attrs.get("layout", None) is None or "scenario" not in f.attrs:
+                    raise EnsembleFileError(str(self.path), "an HDF5 file that is not a seasim ensemble",
+                                            "an ensemble file to resume",
+                                            "Give another -o, or pass --no-resume to overwrite it.")
                 for key, mine in (("scenario", scenario_json), ("conditions", conditions_json)):
                     theirs = f.attrs.get(key, "")
                     theirs = theirs.decode() if isinstance(theirs, bytes) else str(theirs)
@@ -79,7 +153,7 @@ class EnsembleStore:
                                                    "resume=False (--no-resume) to overwrite, or another output.")
                 if STAGING in f:
                     del f[STAGING]  # a write cut by a kill: not complete, will be redone
-                self.discarded = _discard_damaged(f)
+                self.discarded, self.retried = _discard_damaged(f)
                 f.attrs["n_realisations"] = max(int(f.attrs.get("n_realisations", 0)), int(n_realisations))
             return
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -102,7 +176,7 @@ class EnsembleStore:
                     g.attrs["label"] = condition_label(cond)
 
     def completed(self) -> set[tuple[int, int]]:
-        """(condition, realisation) pairs whose final group exists (written or failed)."""
+        """(condition, realisation) pairs whose final group exists (failed runs found on opening were removed)."""
         import h5py
 
         done: set[tuple[int, int]] = set()
@@ -158,25 +232,25 @@ class EnsembleStore:
 
 
 def _crc(arrays: dict) -> int:
-    crc = 0
-    for key in sorted(arrays):
-        crc = zlib.crc32(np.ascontiguousarray(arrays[key], dtype=np.float64).tobytes(), crc)
-    return int(crc)
+    return crc32_of(arrays)
 
 
-def _discard_damaged(f) -> list[str]:
-    """Delete final realisation groups whose data is missing or fails its CRC; returns their paths."""
+def _discard_damaged(f) -> tuple[list[str], list[str]]:
+    """Delete final realisation groups whose data is missing or fails its CRC, and failed runs
+    (an error, or an end event of :data:`ERROR_EVENTS`); returns (damaged, failed) group paths."""
     groups = []
     if "realisations" in f:
         groups.append(f["realisations"])
     for c in f.get("conditions", {}):
         if "realisations" in f[f"conditions/{c}"]:
             groups.append(f[f"conditions/{c}/realisations"])
-    damaged = []
+    damaged, retried = [], []
     for g in groups:
         for name in list(g):
             r = g[name]
-            if "error" in r.attrs:
+            if "error" in r.attrs or _event(r) in ERROR_EVENTS:
+                retried.append(r.name)
+                del g[name]  # a failed run (error, numerical failure) is not a result: retried on resume
                 continue
             try:
                 arrays = {k: r[k][()] for k in UNITS}
@@ -186,7 +260,12 @@ def _discard_damaged(f) -> list[str]:
             if not ok:
                 damaged.append(r.name)
                 del g[name]
-    return damaged
+    return damaged, retried
+
+
+def _event(group) -> str:
+    e = group.attrs.get("event", "")
+    return e.decode() if isinstance(e, bytes) else str(e)
 
 
 def read_ensemble_summary(path) -> list[dict]:
@@ -194,7 +273,7 @@ def read_ensemble_summary(path) -> list[dict]:
     import h5py
 
     rows = []
-    with h5py.File(path, "r") as f:
+    with open_ensemble(path) as f:
         groups = []
         if "realisations" in f:
             groups.append(f["realisations"])

@@ -28,7 +28,7 @@ def realisation_summary(time_s: np.ndarray, roll: np.ndarray) -> dict:
 
 def run_task(task: dict) -> dict:
     """Run one realisation. ``task``: raw, condition, condition_index, realisation, source,
-    base_dir, duration (s or None). Returns the payload the ensemble store writes."""
+    base_dir, duration (s or None), progress_dir (None, or where to report steps done). Returns the payload the ensemble store writes."""
     from seasim.ensemble.conditions import realisation_scenario
 
     start = time.perf_counter()
@@ -42,8 +42,12 @@ def run_task(task: dict) -> dict:
             from seasim.scenario.build import simulation_of
             from seasim.simulator import run_simulation
 
+            from seasim.ensemble.progress import report_steps
+
             sim = simulation_of(scenario)
-            result = run_simulation(sim)
+            directory = task.get("progress_dir")
+            result = run_simulation(sim, progress=None if not directory else (
+                lambda done, total: report_steps(directory, out["condition_index"], out["realisation"], done)))
         names = list(result.state_names)
         arrays = {"time": np.ascontiguousarray(result.time, dtype=np.float64)}
         for key, state in RECORDED_STATES.items():

@@ -29,6 +29,13 @@ def _finite(value):
     return None if math.isfinite(value) else "must be finite"
 
 
+INT64_MAX = 2**63 - 1  # seeds are stored in result files as 64-bit integers
+
+
+def _int64(value):
+    return None if value <= INT64_MAX else f"must be <= {INT64_MAX} (2**63 - 1: seeds are stored as 64-bit integers)"
+
+
 TOP_LEVEL = {
     "title": Field(str, "a one-line title of the scenario", default=""),
     "description": Field(str, "what the scenario is for", default=""),
@@ -71,7 +78,8 @@ SHIP = {
 
 SEA = {
     "kind": Field(str, "irregular (spectra), regular (one wave) or calm", default="irregular", choices=SEA_KINDS),
-    "seed": Field(int, "seed of the random phases (numpy SeedSequence)", default=0, minimum=0),
+    "seed": Field(int, "seed of the random phases (numpy SeedSequence), 0 to 2**63 - 1", default=0, minimum=0,
+                  check=_int64),
     "realisation": Field(int, "realisation index within the seed", default=0, minimum=0),
     "components": Field(int, "number of frequency components per direction", default=200, minimum=1,
                         maximum=20000),

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from .errors import StatisticsInputError, as_ensemble
+from .errors import StatisticsInputError, as_records
 
 KDE_MAX_POINTS = 100_000
 KDE_SEED = 20040101
@@ -50,11 +50,11 @@ class MomentEstimate:
 
 def moments(roll) -> MomentEstimate:
     """Skewness and excess kurtosis of the pooled ensemble, with standard errors."""
-    x = as_ensemble("roll", roll)
-    pooled = x.ravel()
-    per_skew = stats.skew(x, axis=1)
-    per_kurt = stats.kurtosis(x, axis=1, fisher=True)
-    n = x.shape[0]
+    x = as_records("roll", roll)
+    pooled = np.concatenate(x)
+    per_skew = np.array([stats.skew(r) for r in x])
+    per_kurt = np.array([stats.kurtosis(r, fisher=True) for r in x])
+    n = len(x)
     se_s = float(np.std(per_skew, ddof=1) / np.sqrt(n)) if n > 1 else float("nan")
     se_k = float(np.std(per_kurt, ddof=1) / np.sqrt(n)) if n > 1 else float("nan")
     return MomentEstimate(float(stats.skew(pooled)), se_s, float(stats.kurtosis(pooled, fisher=True)), se_k)
@@ -84,10 +84,10 @@ def pooled_density(roll, n_bins: int = 81, extent_std: float = 5.0) -> PooledDen
     The KDE (scipy.stats.gaussian_kde, Scott's bandwidth) uses at most
     KDE_MAX_POINTS samples drawn with a fixed seed, for speed.
     """
-    x = as_ensemble("roll", roll)
+    x = as_records("roll", roll)
     if int(n_bins) < 5:
         raise StatisticsInputError("n_bins", n_bins, "an integer >= 5", "Use e.g. 81 bins.")
-    pooled = x.ravel()
+    pooled = np.concatenate(x)
     mu, sd = float(pooled.mean()), float(pooled.std())
     half = max(extent_std * sd, float(np.max(np.abs(pooled))))
     edges = np.linspace(-half, half, int(n_bins) + 1)
@@ -103,14 +103,12 @@ def pooled_density(roll, n_bins: int = 81, extent_std: float = 5.0) -> PooledDen
 
 def zero_upcrossings(x: np.ndarray) -> list[np.ndarray]:
     """Per realisation, the sample indices i where x[i] < 0 <= x[i+1] (mean not removed)."""
-    x = as_ensemble("roll", x)
-    up = (x[:, :-1] < 0.0) & (x[:, 1:] >= 0.0)
-    return [np.nonzero(row)[0] for row in up]
+    return [np.nonzero((r[:-1] < 0.0) & (r[1:] >= 0.0))[0] for r in as_records("roll", x)]
 
 
 def maxima_between_upcrossings(roll) -> list[np.ndarray]:
     """Per realisation, the largest value in each full cycle between consecutive zero up-crossings."""
-    x = as_ensemble("roll", roll)
+    x = as_records("roll", roll)
     out = []
     for row, ups in zip(x, zero_upcrossings(x)):
         if ups.size < 2:
@@ -152,13 +150,14 @@ def maxima_distribution(roll) -> MaximaDistribution:
     positive pooled maxima to that Rayleigh law (a distance, not a test: maxima
     within one record are correlated through the envelope).
     """
-    x = as_ensemble("roll", roll)
-    d = x - x.mean()
+    x = as_records("roll", roll)
+    mean = float(np.mean(np.concatenate(x)))
+    d = [r - mean for r in x]
     per = maxima_between_upcrossings(d)
     pooled = np.concatenate(per) if per else np.empty(0)
-    scale = float(np.sqrt(np.mean(d**2)))
+    scale = float(np.sqrt(np.mean(np.concatenate(d) ** 2)))
     pos = pooled[pooled > 0]
     ks = float(stats.kstest(pos, stats.rayleigh(scale=scale).cdf).statistic) if pos.size else float("nan")
     largest = np.array([m.max() if m.size else np.nan for m in per])
     cycles = float(np.mean([m.size for m in per]))
-    return MaximaDistribution(pooled, np.max(np.abs(x), axis=1), largest, cycles, scale, ks)
+    return MaximaDistribution(pooled, np.array([np.max(np.abs(r)) for r in x]), largest, cycles, scale, ks)

@@ -1,7 +1,9 @@
 """One call for everything: ``ensemble_statistics(roll, dt, ...)``.
 
 Takes the roll of an ensemble (one time series per realisation, rad, sampled
-at dt s), discards the start-up transient, and returns an
+at dt s, each record of its own length: a capsized realisation's record ends at
+the capsize) and how each record ended, discards the start-up transient, and
+returns an
 :class:`EnsembleStatistics` holding the per-realisation variances with
 autocorrelation-aware intervals, the ergodicity check, the pooled distribution
 and moments, the maxima, the exceedance of the threshold and the ensemble size
@@ -22,20 +24,17 @@ import numpy as np
 from .distribution import (MaximaDistribution, MomentEstimate, PooledDensity, maxima_distribution, moments,
                            pooled_density)
 from .ergodicity import ErgodicityCheck, ergodicity_of
-from .errors import StatisticsInputError, as_ensemble, require_positive
+from .errors import StatisticsInputError, as_records, require_positive
 from .exceedance import ExceedanceStatistics, exceedance_statistics
+from .survival import RecordEnd
 from .sample_size import realisations_for_mean, realisations_for_probability
 from .variance_confidence import DEFAULT_WINDOW_FACTOR, VarianceEstimate, realisation_variance
 
 DEG = 180.0 / math.pi
 
 
-def _deg(a):
-    return (np.asarray(a, dtype=float) * DEG).tolist()
-
-
-def _deg2(a):
-    return (np.asarray(a, dtype=float) * DEG**2).tolist()
+def _listed(values) -> list:
+    return _finite_or_none(values)
 
 
 def _finite_or_none(values) -> list:
@@ -48,9 +47,18 @@ def _num(v: float):
 
 @dataclass(frozen=True)
 class EnsembleStatistics:
-    """Statistics of a roll ensemble (SI inside: rad, rad^2, s). See module docstring."""
+    """Statistics of a roll ensemble (SI inside: rad, rad^2, s). See module docstring.
 
-    roll: np.ndarray  # (realisation, time) after the discarded transient, rad
+    ``records``: each realisation's roll after the discarded transient (rad), of its own
+    length; ``ends``: how each ended (event name and time on the record's own axis, s).
+    ``analysed``: indices of the records long enough (>= 8 samples after the transient)
+    for the variance, ergodicity and distribution estimates; every record enters the
+    exceedance survival estimate.
+    """
+
+    records: tuple
+    ends: tuple
+    analysed: tuple
     dt: float
     discard_s: float
     variance: VarianceEstimate
@@ -67,12 +75,29 @@ class EnsembleStatistics:
 
     @property
     def n_realisations(self) -> int:
-        return int(self.roll.shape[0])
+        return len(self.records)
+
+    @property
+    def roll(self):
+        """The records as one (realisation, time) array where they are of one length, else the list."""
+        sizes = {r.size for r in self.records}
+        return np.stack(self.records) if len(sizes) == 1 else list(self.records)
 
     @property
     def duration_s(self) -> float:
-        """Analysed length of each realisation, s (after the discarded transient)."""
-        return float(self.roll.shape[1] * self.dt)
+        """Analysed length of the longest record, s (after the discarded transient)."""
+        return float(max(r.size for r in self.records) * self.dt)
+
+    def _full(self, values) -> np.ndarray:
+        """Per-analysed-record values spread over all realisations (NaN where not analysed)."""
+        out = np.full(self.n_realisations, np.nan)
+        out[list(self.analysed)] = np.asarray(values, dtype=float)
+        return out
+
+    def ended_early(self) -> list[dict]:
+        """Records that did not complete: index, event, event time (s on the record's own axis), kind."""
+        return [{"index": i, "event": e.event, "time_s": _num(e.time_s), "kind": e.kind}
+                for i, e in enumerate(self.ends) if e.kind != "completed"]
 
     @property
     def ensemble_variance(self) -> float:
@@ -89,8 +114,13 @@ class EnsembleStatistics:
         v, e, x, m = self.variance, self.ergodicity, self.exceedance, self.maxima
         ergodicity = e.to_dict()
         ergodicity["ensemble_variance_deg2"] = ergodicity.pop("ensemble_variance") * DEG**2
+        analysed = list(self.analysed)
         return {
             "n_realisations": self.n_realisations,
+            "analysed_realisations": analysed,
+            "record_length_s": [r.size * self.dt for r in self.records],
+            "end_event": [e.event for e in self.ends],
+            "ended_early": self.ended_early(),
             "dt_s": self.dt,
             "discard_s": self.discard_s,
             "duration_s": self.duration_s,
@@ -98,22 +128,24 @@ class EnsembleStatistics:
             "interval_method": v.method,
             "ensemble_variance_deg2": self.ensemble_variance * DEG**2,
             "ensemble_std_deg": math.sqrt(self.ensemble_variance) * DEG,
-            "realisations": {
-                "mean_deg": _deg(v.mean),
-                "mean_standard_error_deg": _deg(v.mean_standard_error),
-                "variance_deg2": _deg2(v.variance),
-                "variance_standard_error_deg2": _deg2(v.variance_standard_error),
-                "variance_lower_deg2": _deg2(v.lower),
-                "variance_upper_deg2": _deg2(v.upper),
-                "equivalent_independent_samples": v.equivalent_independent_samples.tolist(),
-                "correlation_time_s": v.correlation_time_s.tolist(),
-                "acf_window_s": v.window_s.tolist(),
-                "acf_window_resolved": v.window_resolved.tolist(),
-                "max_abs_roll_deg": _deg(m.realisation_maximum_abs),
-                "time_fraction_above_threshold": x.time_fraction.tolist(),
+            "realisations": {  # one entry per realisation; None where a record was too short to analyse
+                "mean_deg": _listed(self._full(v.mean) * DEG),
+                "mean_standard_error_deg": _listed(self._full(v.mean_standard_error) * DEG),
+                "variance_deg2": _listed(self._full(v.variance) * DEG**2),
+                "variance_standard_error_deg2": _listed(self._full(v.variance_standard_error) * DEG**2),
+                "variance_lower_deg2": _listed(self._full(v.lower) * DEG**2),
+                "variance_upper_deg2": _listed(self._full(v.upper) * DEG**2),
+                "equivalent_independent_samples": _listed(self._full(v.equivalent_independent_samples)),
+                "correlation_time_s": _listed(self._full(v.correlation_time_s)),
+                "acf_window_s": _listed(self._full(v.window_s)),
+                "acf_window_resolved": [None if i not in self.analysed else bool(v.window_resolved[
+                    self.analysed.index(i)]) for i in range(self.n_realisations)],
+                "max_abs_roll_deg": _listed(self._full(m.realisation_maximum_abs) * DEG),
+                "time_fraction_above_threshold": _listed(x.time_fraction),
                 "ever_exceeded": x.ever_exceeded.tolist(),
+                "exceeded_by_end_event": x.exceeded_by_end_event.tolist(),
                 "first_exceedance_time_s": _finite_or_none(x.first_exceedance_time_s),
-                "upcrossing_rate_per_s": x.upcrossing_rate.tolist(),
+                "upcrossing_rate_per_s": _finite_or_none(x.upcrossing_rate),
             },
             "ergodicity": ergodicity,
             "distribution": {
@@ -128,7 +160,9 @@ class EnsembleStatistics:
                 "gaussian_time_fraction": x.gaussian_time_fraction,
                 "probability_ever_exceeded": x.probability_ever_exceeded,
                 "probability_ever_exceeded_interval": list(x.probability_ever_exceeded_interval),
-                "upcrossing_rate_per_s": x.pooled_upcrossing_rate,
+                "probability_ever_exceeded_method": x.probability_ever_exceeded_method,
+                "horizon_s": x.duration_s,
+                "upcrossing_rate_per_s": _num(x.pooled_upcrossing_rate),
                 "rice_upcrossing_rate_per_s": x.rice_upcrossing_rate,
                 "n_censored": int(x.censored.sum()),
                 "survival_time_s": x.survival_time_s.tolist(),
@@ -155,16 +189,19 @@ class EnsembleStatistics:
 
         ds = xr.Dataset(
             {
-                "roll_mean": var(v.mean, "rad", "mean roll"),
-                "roll_variance": var(v.variance, "rad^2", "roll variance"),
-                "roll_variance_lower": var(v.lower, "rad^2", "lower confidence bound of the variance"),
-                "roll_variance_upper": var(v.upper, "rad^2", "upper confidence bound of the variance"),
-                "roll_variance_standard_error": var(v.variance_standard_error, "rad^2",
+                "roll_mean": var(self._full(v.mean), "rad", "mean roll"),
+                "roll_variance": var(self._full(v.variance), "rad^2", "roll variance"),
+                "roll_variance_lower": var(self._full(v.lower), "rad^2", "lower confidence bound of the variance"),
+                "roll_variance_upper": var(self._full(v.upper), "rad^2", "upper confidence bound of the variance"),
+                "roll_variance_standard_error": var(self._full(v.variance_standard_error), "rad^2",
                                                     "standard error of the variance (autocorrelation-aware)"),
-                "max_abs_roll": var(self.maxima.realisation_maximum_abs, "rad", "maximum |roll|"),
+                "max_abs_roll": var(self._full(self.maxima.realisation_maximum_abs), "rad", "maximum |roll|"),
+                "record_length": var([r.size * self.dt for r in self.records], "s", "analysed record length"),
                 "time_fraction_above_threshold": var(x.time_fraction, "1", "fraction of time |roll| > threshold"),
                 "first_exceedance_time": var(x.first_exceedance_time_s, "s",
-                                             "time to first |roll| > threshold (NaN: censored)"),
+                                             "time to first |roll| > threshold (a capsize counts; NaN: censored)"),
+                "end_event": ("realization", np.array([e.event for e in self.ends], dtype=str),
+                              {"long_name": "how the record ended"}),
             },
             coords={"realization": r},
             attrs={"dt_s": self.dt, "discard_s": self.discard_s, "threshold_rad": x.threshold,
@@ -184,44 +221,62 @@ class EnsembleStatistics:
 def ensemble_statistics(roll, dt: float, *, threshold: float = math.radians(20.0), confidence: float = 0.95,
                         k_sigma: float | None = None, discard: float = 0.0, method: str = "chi2",
                         ergodicity_k_sigma: float = 3.0, significance: float = 0.05,
-                        relative_accuracy: float = 0.1,
+                        relative_accuracy: float = 0.1, ends=None,
                         window_factor: float = DEFAULT_WINDOW_FACTOR) -> EnsembleStatistics:
     """Statistics of a roll ensemble.
 
-    roll: 2-D array (realisation, time) or a list of equal-length 1-D arrays, rad.
-    dt: sampling step, s. threshold: roll threshold, rad (default 20 deg).
-    confidence or k_sigma: of the per-realisation variance intervals (method
-    "chi2" or "normal"). discard: start-up transient removed from every
-    realisation, s. ergodicity_k_sigma / significance: of the ergodicity check
-    (3 sigma = the paper's six-sigma intervals; 5 %). relative_accuracy: target
-    half-width of the ensemble estimates for the sample-size answer (0.1 = 10 %).
+    roll: 2-D array (realisation, time) or a list of 1-D records of their own lengths,
+    rad, each starting at t = 0. ends: per record a :class:`RecordEnd` (event name and
+    time, s) or an event name; None: every record completed. dt: sampling step, s.
+    threshold: roll threshold, rad (default 20 deg). confidence or k_sigma: of the
+    per-realisation variance intervals (method "chi2" or "normal"). discard: start-up
+    transient removed from every record, s. ergodicity_k_sigma / significance: of the
+    ergodicity check (3 sigma = the paper's six-sigma intervals; 5 %).
+    relative_accuracy: target half-width of the ensemble estimates for the
+    sample-size answer (0.1 = 10 %).
+
+    Variance, ergodicity and distribution use every record at its own full length
+    after the transient (records shorter than 8 samples after it are left out of them,
+    listed in ``analysed``); exceedance and time to first exceedance are survival
+    statistics over all records (:mod:`seasim.statistics.survival`).
     """
     dt = require_positive("dt", dt, "s")
-    x = as_ensemble("roll", roll)
+    records = as_records("roll", roll, min_samples=1)
+    if ends is None:
+        ends = [RecordEnd("completed", (r.size - 1) * dt) for r in records]
+    ends = [e if isinstance(e, RecordEnd) else RecordEnd(str(e), (r.size - 1) * dt) for e, r in zip(ends, records)]
+    if len(ends) != len(records):
+        raise StatisticsInputError("ends", f"{len(ends)} end events for {len(records)} records",
+                                   "one end event per record", "Pass the ends read with the records.")
     discard = float(discard)
     if not math.isfinite(discard) or discard < 0.0:
         raise StatisticsInputError("discard", discard, "a transient length >= 0 in s",
                                    "Give the start-up time to drop, e.g. discard=300.")
     n0 = int(round(discard / dt))
-    if x.shape[1] - n0 < 8:
-        raise StatisticsInputError("discard", discard, f"less than the record length {x.shape[1] * dt:g} s",
+    longest = max(r.size for r in records)
+    if longest - n0 < 8:
+        raise StatisticsInputError("discard", discard, f"less than the longest record, {longest * dt:g} s",
                                    "Discard a shorter transient or simulate longer.")
-    x = np.ascontiguousarray(x[:, n0:])
+    kept = [np.ascontiguousarray(r[n0:]) for r in records]
+    analysed = tuple(i for i, r in enumerate(kept) if r.size >= 8)
+    if len(analysed) < 2:
+        raise StatisticsInputError("roll", f"{len(analysed)} realisation(s) of >= 8 samples after the transient",
+                                   "at least two realisations",
+                                   "Ensemble statistics compare realisations; simulate two or more seeds "
+                                   "(or discard a shorter transient).")
+    x = [kept[i] for i in analysed]
     var = realisation_variance(x, dt, confidence=None if k_sigma is not None else confidence, k_sigma=k_sigma,
                                method=method, window_factor=window_factor)
     conf = var.confidence
-    if x.shape[0] >= 2:
-        erg = ergodicity_of(var, k_sigma=ergodicity_k_sigma, significance=significance)
-    else:
-        raise StatisticsInputError("roll", "one realisation", "at least two realisations",
-                                   "Ensemble statistics compare realisations; simulate two or more seeds.")
-    exc = exceedance_statistics(x, dt, threshold, confidence=conf)
+    erg = ergodicity_of(var, k_sigma=ergodicity_k_sigma, significance=significance)
+    exc = exceedance_statistics(kept, dt, threshold, confidence=conf, ends=ends)
     return EnsembleStatistics(
-        roll=x, dt=dt, discard_s=n0 * dt, variance=var, ergodicity=erg, density=pooled_density(x),
-        moments=moments(x), maxima=maxima_distribution(x), exceedance=exc,
-        relative_accuracy=float(relative_accuracy), confidence=conf,
+        records=tuple(kept), ends=tuple(ends), analysed=analysed, dt=dt, discard_s=n0 * dt, variance=var,
+        ergodicity=erg, density=pooled_density(x), moments=moments(x), maxima=maxima_distribution(x),
+        exceedance=exc, relative_accuracy=float(relative_accuracy), confidence=conf,
         realisations_for_variance=realisations_for_mean(var.variance, relative_accuracy, conf),
-        realisations_for_time_fraction=realisations_for_mean(exc.time_fraction, relative_accuracy, conf),
+        realisations_for_time_fraction=realisations_for_mean(exc.time_fraction[list(analysed)], relative_accuracy,
+                                                             conf),
         realisations_for_ever_exceeded=realisations_for_probability(exc.probability_ever_exceeded,
                                                                     relative_accuracy, conf),
     )

@@ -96,3 +96,27 @@ def as_ensemble(field: str, x: object, min_samples: int = 8) -> np.ndarray:
                                    "finite values only",
                                    "Remove NaN/inf (a capsized run?) before the statistics.")
     return np.ascontiguousarray(a)
+
+
+def as_records(field: str, x: object, min_samples: int = 8) -> list[np.ndarray]:
+    """An ensemble as a list of 1-D float64 records, each of its own length.
+
+    Accepts a 2-D array (realisation, time) or a sequence of 1-D arrays of any
+    lengths (a capsized realisation's record is shorter: it is kept whole, never
+    cut to a common length).
+    """
+    if isinstance(x, np.ndarray) and x.ndim == 2:
+        return [np.ascontiguousarray(r) for r in as_ensemble(field, x, min_samples)]
+    if isinstance(x, np.ndarray) and x.ndim == 1 and x.dtype != object:
+        return [as_time_series(field, x, min_samples)]
+    seq = list(x)  # type: ignore[arg-type]
+    if len(seq) == 0:
+        raise StatisticsInputError(field, "an empty list", "at least one realisation",
+                                   "Pass a list of roll time series, one per realisation.")
+    out = []
+    for i, r in enumerate(seq):
+        try:
+            out.append(as_time_series(f"{field}[{i}]", r, min_samples))
+        except StatisticsInputError as exc:
+            raise exc from None
+    return out

@@ -4,14 +4,19 @@ For a threshold a > 0 (20 deg = 0.349 rad is the paper's):
 
 * time fraction with |x| > a, per realisation and pooled; the Gaussian
   reference is erfc(a / (sigma sqrt 2)) for a zero-mean process;
-* whether a realisation ever exceeds |x| > a, and the ensemble probability of
-  that with a Wilson score interval;
+* whether a realisation ever exceeds |x| > a (a capsize counts), and the ensemble
+  probability of that as a survival estimate over records of unequal length
+  (:mod:`seasim.statistics.survival`: capsize = failure at its time, a completed
+  record = censored at its end);
 * up-crossings of +a (x[i] < a <= x[i+1]) per second, against Rice's formula
   nu+(a) = (1 / 2 pi) sqrt(m2 / m0) exp(-a^2 / (2 m0)) for a Gaussian process
   (m0 = variance, m2 = variance of the derivative);
 * time to first exceedance of |x| > a from the start of the analysed record,
-  censored at the record length when never exceeded, with the Kaplan-Meier
+  censored at the record's end when never exceeded, with the Kaplan-Meier
   survival estimate P(no exceedance before t).
+
+Every record is used at its own full length; a time fraction or rate is per second
+that the record was observed.
 
 Units: x and a in one unit (rad for roll), times in s, rates in 1/s.
 """
@@ -24,7 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import special, stats
 
-from .errors import StatisticsInputError, as_ensemble, require_positive
+from .errors import StatisticsInputError, as_records, require_positive
+from .survival import FirstExceedance, RecordEnd, end_kind, first_exceedance, kaplan_meier  # noqa: F401
 
 
 def rice_upcrossing_rate(level: float, m0: float, m2: float) -> float:
@@ -38,103 +44,95 @@ def rice_upcrossing_rate(level: float, m0: float, m2: float) -> float:
 
 
 def spectral_moments_from_series(roll, dt: float) -> tuple[float, float]:
-    """(m0, m2) of the pooled ensemble: variance and variance of the central-difference derivative."""
-    x = as_ensemble("roll", roll)
+    """(m0, m2) of the pooled ensemble: variance and variance of the central-difference derivative
+    (records of any lengths)."""
+    records = as_records("roll", roll)
     dt = require_positive("dt", dt, "s")
-    d = x - x.mean()
-    v = (x[:, 2:] - x[:, :-2]) / (2.0 * dt)
-    return float(np.mean(d**2)), float(np.mean(v**2))
+    mean = float(np.mean(np.concatenate(records)))
+    n = sum(r.size for r in records)
+    n2 = sum(r.size - 2 for r in records)
+    m0 = sum(float(np.sum((r - mean) ** 2)) for r in records) / n
+    m2 = sum(float(np.sum(((r[2:] - r[:-2]) / (2.0 * dt)) ** 2)) for r in records) / n2
+    return m0, m2
 
 
 def upcrossing_counts(roll, level: float) -> np.ndarray:
     """Per realisation, the number of up-crossings of ``level`` (x[i] < level <= x[i+1])."""
-    x = as_ensemble("roll", roll)
-    return np.sum((x[:, :-1] < level) & (x[:, 1:] >= level), axis=1)
-
-
-def wilson_interval(successes: int, trials: int, confidence: float) -> tuple[float, float]:
-    """Wilson score interval of a binomial proportion."""
-    if trials == 0:
-        return float("nan"), float("nan")
-    z = stats.norm.ppf(0.5 + 0.5 * confidence)
-    p = successes / trials
-    den = 1.0 + z * z / trials
-    centre = (p + z * z / (2 * trials)) / den
-    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / den
-    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
-
-
-def kaplan_meier(times: np.ndarray, observed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Kaplan-Meier survival S(t) at the distinct observed event times.
-
-    times: event or censoring time per subject (s); observed: True for an event,
-    False for censored. Returns (event_times, survival just after each), a step
-    function starting from S = 1 at t = 0.
-    """
-    t = np.asarray(times, dtype=float)
-    e = np.asarray(observed, dtype=bool)
-    if t.shape != e.shape or t.ndim != 1:
-        raise StatisticsInputError("times / observed", (t.shape, e.shape), "two 1-D arrays of one length",
-                                   "Give one time and one event flag per realisation.")
-    ev = np.unique(t[e])
-    surv = np.empty(ev.size)
-    s = 1.0
-    for i, ti in enumerate(ev):
-        at_risk = np.sum(t >= ti)
-        deaths = np.sum((t == ti) & e)
-        s *= 1.0 - deaths / at_risk
-        surv[i] = s
-    return ev, surv
+    return np.array([int(np.sum((r[:-1] < level) & (r[1:] >= level))) for r in as_records("roll", roll)])
 
 
 @dataclass(frozen=True)
 class ExceedanceStatistics:
     """Exceedance of |x| > threshold; per-realisation arrays have one entry each.
 
-    threshold in the input unit (rad); times in s; rates in 1/s.
-    ``first_exceedance_time_s`` is NaN where ``censored`` (never exceeded within
-    ``duration_s``).
+    threshold in the input unit (rad); times in s from the start of the analysed
+    record; rates in 1/s. ``duration_s`` is the analysed duration D (the longest
+    record); ``record_length_s`` each record's own analysed length. ``ever_exceeded``
+    counts a capsize as an exceedance; ``first_exceedance_time_s`` is NaN where
+    ``censored`` (never exceeded while observed); ``probability_ever_exceeded`` is the
+    survival estimate 1 - S(D) (:mod:`seasim.statistics.survival`).
     """
 
     threshold: float
     duration_s: float
+    record_length_s: np.ndarray
+    end_event: tuple
     time_fraction: np.ndarray
     pooled_time_fraction: float
     gaussian_time_fraction: float
     ever_exceeded: np.ndarray
     probability_ever_exceeded: float
     probability_ever_exceeded_interval: tuple[float, float]
+    probability_ever_exceeded_method: str
     upcrossing_rate: np.ndarray
     pooled_upcrossing_rate: float
     rice_upcrossing_rate: float
     first_exceedance_time_s: np.ndarray
+    exceeded_by_end_event: np.ndarray
     censored: np.ndarray
     survival_time_s: np.ndarray
     survival: np.ndarray
 
 
-def exceedance_statistics(roll, dt: float, threshold: float, *, confidence: float = 0.95) -> ExceedanceStatistics:
-    """All exceedance measures of |x| > threshold for an ensemble sampled at dt (s)."""
-    x = as_ensemble("roll", roll)
+def exceedance_statistics(roll, dt: float, threshold: float, *, confidence: float = 0.95,
+                          ends=None) -> ExceedanceStatistics:
+    """All exceedance measures of |x| > threshold for an ensemble sampled at dt (s).
+
+    roll: 2-D array or a list of records of their own lengths. ends: per record its
+    :class:`RecordEnd` (or just the event name) -- 'capsize' makes the record a failure
+    at its end; None: every record completed.
+    """
+    records = as_records("roll", roll, min_samples=0)  # a record may end (capsize) within the transient
     dt = require_positive("dt", dt, "s")
     a = require_positive("threshold", threshold, "the unit of the roll (rad)")
-    n_real, n = x.shape
-    duration = n * dt
-    over = np.abs(x) > a
-    frac = over.mean(axis=1)
-    m0, m2 = spectral_moments_from_series(x, dt)
-    ever = over.any(axis=1)
-    first_idx = np.argmax(over, axis=1)
-    first_t = np.where(ever, first_idx * dt, np.nan)
-    counts = upcrossing_counts(x, a)
-    rates = counts / duration
-    km_t, km_s = kaplan_meier(np.where(ever, first_t, duration), ever)
+    events = ["completed"] * len(records) if ends is None else [getattr(e, "event", e) for e in ends]
+    if len(events) != len(records):
+        raise StatisticsInputError("ends", f"{len(events)} end events for {len(records)} records",
+                                   "one end event per record", "Pass the ends read with the records.")
+    lengths = np.array([r.size * dt for r in records])
+    horizon = float(lengths.max())
+    if horizon <= 0:
+        raise StatisticsInputError("roll", "records of 0 samples", "at least one record with samples",
+                                   "Discard a shorter transient.")
+    over = [np.abs(r) > a for r in records]
+    frac = np.array([o.mean() if o.size else np.nan for o in over])
+    m0, m2 = spectral_moments_from_series([r for r in records if r.size >= 8], dt)
+    seen = np.array([o.any() for o in over])
+    first_t = np.array([np.argmax(o) * dt if o.any() else np.nan for o in over])
+    failure = np.array([end_kind(e) == "failure" for e in events])
+    fe = first_exceedance(first_t, lengths, failure, horizon_s=horizon, confidence=confidence, tolerance_s=1.5 * dt)
+    first_all = np.where(fe.observed, fe.time_s, np.nan)
+    counts = upcrossing_counts(records, a)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rates = np.where(lengths > 0, counts / np.maximum(lengths, dt), np.nan)
     return ExceedanceStatistics(
-        threshold=a, duration_s=duration, time_fraction=frac, pooled_time_fraction=float(over.mean()),
+        threshold=a, duration_s=horizon, record_length_s=lengths, end_event=tuple(events), time_fraction=frac,
+        pooled_time_fraction=float(sum(int(o.sum()) for o in over) / sum(o.size for o in over)),
         gaussian_time_fraction=float(special.erfc(a / math.sqrt(2.0 * m0))),
-        ever_exceeded=ever, probability_ever_exceeded=float(ever.mean()),
-        probability_ever_exceeded_interval=wilson_interval(int(ever.sum()), n_real, confidence),
-        upcrossing_rate=rates, pooled_upcrossing_rate=float(rates.mean()),
+        ever_exceeded=fe.observed, probability_ever_exceeded=fe.probability,
+        probability_ever_exceeded_interval=fe.interval, probability_ever_exceeded_method=fe.interval_method,
+        upcrossing_rate=rates, pooled_upcrossing_rate=float(counts.sum() / lengths.sum()),
         rice_upcrossing_rate=rice_upcrossing_rate(a, m0, m2),
-        first_exceedance_time_s=first_t, censored=~ever, survival_time_s=km_t, survival=km_s,
+        first_exceedance_time_s=first_all, exceeded_by_end_event=fe.from_end_event & ~seen,
+        censored=fe.censored, survival_time_s=fe.survival_time_s, survival=fe.survival,
     )

@@ -46,7 +46,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy import special, stats
 
-from .errors import StatisticsInputError, as_ensemble, require_positive, require_probability
+from .errors import StatisticsInputError, as_ensemble, as_records, require_positive, require_probability
 
 DEFAULT_WINDOW_FACTOR = 8.0
 INTERVAL_METHODS = ("normal", "chi2")
@@ -147,7 +147,7 @@ class VarianceEstimate:
     correlation_time_s: np.ndarray
     window_s: np.ndarray
     window_resolved: np.ndarray
-    n_samples: int
+    n_samples: np.ndarray
     dt: float
     confidence: float
     k_sigma: float
@@ -165,27 +165,37 @@ def realisation_variance(roll, dt: float, *, confidence: float | None = None, k_
                          method: str = "normal", window_factor: float = DEFAULT_WINDOW_FACTOR) -> VarianceEstimate:
     """Per-realisation mean, variance and confidence interval of the variance.
 
-    roll: 2-D array (realisation, time) or a list of equal-length 1-D arrays (any
-    unit; rad for roll). dt: sampling step, s. confidence (default 0.95) or
+    roll: 2-D array (realisation, time) or a list of 1-D records, each of its own
+    length (any unit; rad for roll); ``n_samples`` is each record's length. dt: sampling step, s. confidence (default 0.95) or
     k_sigma (half-width in sigmas; the paper's six-sigma interval is k_sigma=3).
     method: "normal" (s^2 +- k sigma) or "chi2" (equivalent-dof chi-square).
     window_factor: Sokal's c in M >= c * tau2(M). See the module docstring.
     """
-    x = as_ensemble("roll", roll)
+    records = as_records("roll", roll)
     dt = require_positive("dt", dt, "s")
     conf, k = resolve_confidence(confidence, k_sigma)
     if method not in INTERVAL_METHODS:
         raise StatisticsInputError("method", method, f"one of {INTERVAL_METHODS}",
                                    "Use 'normal' (the paper's k-sigma interval) or 'chi2'.")
     c = require_positive("window_factor", window_factor, "multiples of the correlation time")
-    n = x.shape[1]
-    constant = np.ptp(x, axis=1) == 0.0
-    if constant.any():
-        raise StatisticsInputError("roll", f"constant realisations {np.nonzero(constant)[0][:5].tolist()}",
+    constant = [i for i, r in enumerate(records) if np.ptp(r) == 0.0]
+    if constant:
+        raise StatisticsInputError("roll", f"constant realisations {constant[:5]}",
                                    "a varying time series",
                                    "A constant record has no variance to estimate; check the simulation.")
-    parts = [_block_sums(x[i:i + BLOCK_ROWS], c) for i in range(0, x.shape[0], BLOCK_ROWS)]
-    r0, var_s2, var_mean, tau2, width, resolved = (np.concatenate(p) for p in zip(*parts))
+    # records of one length are stacked and transformed together (each record keeps its own length)
+    m = len(records)
+    r0, var_s2, var_mean, tau2, width = (np.empty(m) for _ in range(5))
+    resolved, n = np.empty(m, dtype=bool), np.empty(m, dtype=np.int64)
+    by_length: dict[int, list[int]] = {}
+    for i, r in enumerate(records):
+        by_length.setdefault(r.size, []).append(i)
+    for size, rows in by_length.items():
+        x = np.stack([records[i] for i in rows])
+        parts = [_block_sums(x[j:j + BLOCK_ROWS], c) for j in range(0, x.shape[0], BLOCK_ROWS)]
+        for target, values in zip((r0, var_s2, var_mean, tau2, width, resolved), zip(*parts)):
+            target[rows] = np.concatenate(values)
+        n[rows] = size
     s2 = r0 * n / (n - 1)
     se = np.sqrt(var_s2)
     n_eff = 2.0 * s2**2 / var_s2
@@ -195,7 +205,7 @@ def realisation_variance(roll, dt: float, *, confidence: float | None = None, k_
         lower = s2 * n_eff / stats.chi2.ppf(0.5 + 0.5 * conf, n_eff)
         upper = s2 * n_eff / stats.chi2.ppf(0.5 - 0.5 * conf, n_eff)
     return VarianceEstimate(
-        mean=x.mean(axis=1), mean_standard_error=np.sqrt(var_mean), variance=s2,
+        mean=np.array([r.mean() for r in records]), mean_standard_error=np.sqrt(var_mean), variance=s2,
         variance_standard_error=se, lower=lower, upper=upper, equivalent_independent_samples=n_eff,
         correlation_time_s=tau2 * dt, window_s=width * dt, window_resolved=resolved,
         n_samples=n, dt=dt, confidence=conf, k_sigma=k, method=method,

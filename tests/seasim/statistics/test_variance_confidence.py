@@ -96,9 +96,20 @@ def test_bad_input_names_the_field(kwargs, field):
     assert str(err.value).startswith(field)
 
 
+def test_records_of_unequal_length_keep_their_own_length():
+    """A short (capsized) record is estimated on its own samples, exactly as it would be alone."""
+    rng = np.random.default_rng(4)
+    long, short = rng.standard_normal(400), rng.standard_normal(90)
+    both = realisation_variance([long, short, long[:400]], 0.5)
+    alone = realisation_variance([short], 0.5)
+    assert both.n_samples.tolist() == [400, 90, 400]
+    assert both.variance[1] == alone.variance[0] and both.upper[1] == alone.upper[0]
+    assert both.variance[1] == pytest.approx(np.var(short, ddof=1), rel=1e-12)
+
+
 def test_bad_arrays_are_refused():
     with pytest.raises(StatisticsInputError, match="roll"):
-        realisation_variance([np.zeros(100) + np.arange(100), np.arange(90.0)], 0.5)
+        realisation_variance(np.zeros((2, 3, 100)), 0.5)
     x = np.random.default_rng(0).standard_normal((2, 100))
     x[1, 5] = np.nan
     with pytest.raises(StatisticsInputError, match="non-finite"):
