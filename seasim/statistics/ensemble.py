@@ -211,11 +211,12 @@ class EnsembleStatistics:
         )
         return ds
 
-    def plot(self, directory) -> list[Path]:
-        """Write the Figure 38-40 style plots into ``directory``; returns the paths."""
+    def plot(self, directory, names=None) -> list[Path]:
+        """Write the Figure 38-40 style plots into ``directory`` (``names``: the realisations'
+        labels, default 0, 1, ...); returns the paths."""
         from .plots import plot_ensemble_statistics
 
-        return plot_ensemble_statistics(self, directory)
+        return plot_ensemble_statistics(self, directory, names=names)
 
 
 def ensemble_statistics(roll, dt: float, *, threshold: float = math.radians(20.0), confidence: float = 0.95,

@@ -92,7 +92,9 @@ class RollEnsemble:
         The scenario's ``[sea] ramp_s`` plus, where ``[run] initial_roll_deg`` is not
         zero, the initial-heel transient: five roll periods (the mean zero up-crossing
         period of the records, after the ramp) -- the time a roll decay of 5 % of
-        critical damping takes to fall to a fifth (exp(-2 pi 0.05 5) = 0.21).
+        critical damping takes to fall to a fifth (exp(-2 pi 0.05 5) = 0.21). The
+        transient is kept (and the reason says so) where dropping it would leave less
+        than half of the longest record: there the heel is what seeds the roll.
         """
         ramp = float(self.scenario.get("sea", {}).get("ramp_s", 0.0) or 0.0)
         heel = float(self.scenario.get("run", {}).get("initial_roll_deg", 0.0) or 0.0)
@@ -106,10 +108,15 @@ class RollEnsemble:
                 ups = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
                 if ups.size >= 2:
                     periods.append((ups[-1] - ups[0]) * self.dt / (ups.size - 1))
+            longest = max(r.size for r in self.records) * self.dt
             if periods:
                 t_roll = float(np.mean(periods))
-                total += 5.0 * t_roll
-                parts.append(f"initial-heel ({heel:g} deg) transient 5 x roll period {t_roll:.3g} s")
+                if ramp + 5.0 * t_roll <= 0.5 * longest:
+                    total += 5.0 * t_roll
+                    parts.append(f"initial-heel ({heel:g} deg) transient 5 x roll period {t_roll:.3g} s")
+                else:
+                    parts.append(f"initial-heel ({heel:g} deg) transient kept: 5 roll periods ({5 * t_roll:.0f} s) "
+                                 f"exceed half the longest record ({longest:.0f} s)")
         return total, " + ".join(parts)
 
 

@@ -110,9 +110,10 @@ def exceedance_statistics(roll, dt: float, threshold: float, *, confidence: floa
         raise StatisticsInputError("ends", f"{len(events)} end events for {len(records)} records",
                                    "one end event per record", "Pass the ends read with the records.")
     lengths = np.array([r.size * dt for r in records])
-    horizon = float(lengths.max())
+    observed_to = np.array([max(r.size - 1, 0) * dt for r in records])  # time of each record's last sample
+    horizon = float(observed_to.max())
     if horizon <= 0:
-        raise StatisticsInputError("roll", "records of 0 samples", "at least one record with samples",
+        raise StatisticsInputError("roll", "records of at most 1 sample", "at least one record of 2 samples",
                                    "Discard a shorter transient.")
     over = [np.abs(r) > a for r in records]
     frac = np.array([o.mean() if o.size else np.nan for o in over])
@@ -120,9 +121,9 @@ def exceedance_statistics(roll, dt: float, threshold: float, *, confidence: floa
     seen = np.array([o.any() for o in over])
     first_t = np.array([np.argmax(o) * dt if o.any() else np.nan for o in over])
     failure = np.array([end_kind(e) == "failure" for e in events])
-    fe = first_exceedance(first_t, lengths, failure, horizon_s=horizon, confidence=confidence, tolerance_s=1.5 * dt)
+    fe = first_exceedance(first_t, observed_to, failure, horizon_s=horizon, confidence=confidence, tolerance_s=1.5 * dt)
     first_all = np.where(fe.observed, fe.time_s, np.nan)
-    counts = upcrossing_counts(records, a)
+    counts = np.array([int(np.sum((r[:-1] < a) & (r[1:] >= a))) for r in records])
     with np.errstate(invalid="ignore", divide="ignore"):
         rates = np.where(lengths > 0, counts / np.maximum(lengths, dt), np.nan)
     return ExceedanceStatistics(

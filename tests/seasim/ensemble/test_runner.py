@@ -62,7 +62,7 @@ def test_failing_condition_is_recorded_and_the_others_complete(box_scenario, tmp
         assert "no-such-loading" in bad.attrs["error"] and len(bad) == 0
         assert "roll" in f["conditions/0/realisations/1"]
     ok = read_roll_ensemble(out, condition=0)
-    assert ok.roll.shape[0] == 2 and ok.failed == ()
+    assert ok.roll.shape[0] == 2 and ok.failed == {}
     from seasim.statistics.errors import StatisticsInputError
     with pytest.raises(StatisticsInputError, match="none with data"):
         read_roll_ensemble(out, condition=1)
@@ -75,10 +75,11 @@ def test_failing_condition_is_recorded_and_the_others_complete(box_scenario, tmp
     stats.register(parser.add_subparsers())
     args = parser.parse_args(["stats", str(out), "--condition", "0", "--json"])
     assert args.func(args) == 0
-    # resuming finds everything done (failures are results too): nothing is rerun
+    # resuming keeps the results and retries the failed runs (they fail again: the loading is wrong)
     again = run_ensemble(box_scenario, n_realisations=2, output=out, workers=1, progress=False,
                          conditions=[{"heading_deg": 150.0}, {"loading": "no-such-loading"}])
-    assert again.ran == 0 and again.already_done == 4
+    assert again.ran == 2 and again.already_done == 2 and sorted(again.failed) == [(1, 0), (1, 1)]
+    assert sorted(again.retried) == ["/conditions/1/realisations/0", "/conditions/1/realisations/1"]
 
 
 def test_condition_heading_matches_a_scenario_with_that_heading(box_scenario, box_scenario_file, tmp_path):

@@ -28,7 +28,7 @@ def mixture_file(tmp_path_factory, mixture_50):
 def test_round_trip(mixture_file, mixture_50):
     e = read_roll_ensemble(mixture_file)
     np.testing.assert_array_equal(e.roll, mixture_50[0])
-    assert e.dt == 0.5 and e.base_seed == 100 and e.seeds[3] == 103 and e.truncated_from == []
+    assert e.dt == 0.5 and e.base_seed == 100 and e.seeds[3] == 103 and e.ended_early() == []
 
 
 def test_json_output_says_non_ergodic(mixture_file, capsys):
@@ -47,7 +47,7 @@ def test_text_report(mixture_file, capsys):
     assert "NON-ERGODIC" in out and "threshold 15 deg" in out and "Rice" in out
 
 
-def test_unequal_lengths_are_cut_and_degrees_converted(tmp_path):
+def test_unequal_lengths_are_kept_whole_and_degrees_converted(tmp_path):
     path = tmp_path / "e.h5"
     rng = np.random.default_rng(0)
     with h5py.File(path, "w") as f:
@@ -59,8 +59,8 @@ def test_unequal_lengths_are_cut_and_degrees_converted(tmp_path):
             r["roll"] = rng.standard_normal(n)
             r["roll"].attrs["units"] = "deg"
     e = read_roll_ensemble(path)
-    assert e.roll.shape == (3, 250) and e.truncated_from == [0, 2]
-    assert np.max(np.abs(e.roll)) < np.radians(6.0)
+    assert [r.size for r in e.records] == [300, 250, 300]
+    assert max(np.max(np.abs(r)) for r in e.records) < np.radians(6.0)
 
 
 def test_bad_files(tmp_path, capsys):
