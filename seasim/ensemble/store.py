@@ -63,10 +63,17 @@ def check_output_path(path) -> Path:
     if not parent.is_dir():
         raise EnsembleInputError("-o/--output", str(path), "a path under a directory",
                                  f"{parent} is a file; choose another output.")
-    if not os.access(parent, os.W_OK | os.X_OK) or (path.exists() and not os.access(path, os.W_OK)):
-        where = path if path.exists() else parent
+    if path.exists() and not os.access(path, os.W_OK):
+        raise EnsembleInputError("-o/--output", str(path), "a file this user can write",
+                                 f"{path} is read-only: choose another -o.")
+    import tempfile
+
+    try:  # a real write: permissions, read-only file systems and quotas all show here
+        with tempfile.NamedTemporaryFile(dir=parent, prefix=".seasim-write-check-"):
+            pass
+    except OSError as exc:
         raise EnsembleInputError("-o/--output", str(path), "a location this user can write",
-                                 f"{where} is not writable: choose another -o.")
+                                 f"{parent} is not writable ({exc.strerror or exc}): choose another -o.") from None
     return path
 
 
@@ -86,6 +93,7 @@ class EnsembleLock:
         import fcntl
         import sys
 
+        self.path.parent.mkdir(parents=True, exist_ok=True)
         fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -132,6 +140,7 @@ class EnsembleStore:
         conditions_json = json.dumps(conditions, sort_keys=True)
         if resume and self.path.exists():
             try:
+                open_ensemble(self.path, "r").close()  # a read-only look first: 'a' would write into a wreck
                 f = open_ensemble(self.path, "a")
             except EnsembleFileError as exc:
                 raise EnsembleFileError(str(self.path), "not readable as HDF5 (truncated or overwritten)",
@@ -269,21 +278,32 @@ def _event(group) -> str:
 
 
 def read_ensemble_summary(path) -> list[dict]:
-    """Per-realisation attrs of every written realisation (condition_index, realisation, max_abs_roll_rad, ...)."""
-    import h5py
+    """Per-realisation attrs of every written realisation (condition_index, realisation, max_abs_roll_rad, ...),
+    each realisation's CRC verified first (a damaged one is an ``EnsembleFileError`` naming it)."""
+    from seasim.statistics.ensemble_file import verify_realisation
 
     rows = []
-    with open_ensemble(path) as f:
-        groups = []
-        if "realisations" in f:
-            groups.append(f["realisations"])
-        for c in f.get("conditions", {}):
-            if "realisations" in f[f"conditions/{c}"]:
-                groups.append(f[f"conditions/{c}/realisations"])
-        for g in groups:
-            for name in sorted(g, key=int):
-                a = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in g[name].attrs.items()}
-                a = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in a.items()}
-                a["condition"] = json.loads(a["condition"])
-                rows.append(a)
+    try:
+        with open_ensemble(path) as f:
+            groups = []
+            if "realisations" in f:
+                groups.append(f["realisations"])
+            for c in f.get("conditions", {}):
+                if "realisations" in f[f"conditions/{c}"]:
+                    groups.append(f[f"conditions/{c}/realisations"])
+            for g in groups:
+                for name in sorted(g, key=int):
+                    if "error" not in g[name].attrs:
+                        verify_realisation(path, g[name], g[name].name)
+                    a = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in g[name].attrs.items()}
+                    a = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in a.items()}
+                    a["condition"] = json.loads(a["condition"])
+                    rows.append(a)
+    except EnsembleFileError:
+        raise
+    except (OSError, RuntimeError, KeyError, ValueError, TypeError) as exc:
+        raise EnsembleFileError(str(path), f"unreadable ({type(exc).__name__}: {str(exc)[:80]})",
+                                "an ensemble file as seasim ensemble writes it",
+                                "The file is truncated, overwritten or damaged: delete it (or pass "
+                                "--no-resume) and run the ensemble again.") from None
     return rows

@@ -266,15 +266,15 @@ def verify_scenario(scenario, *, encounter_ratios=DEFAULT_RATIOS, regular_durati
 
 
 def _read_regular(path, cases, out: Verification) -> None:
-    import h5py
+    from seasim.statistics.ensemble_file import open_ensemble, verify_realisation
 
-    with h5py.File(path, "r") as f:
+    with open_ensemble(path) as f:
         for c, case in enumerate(cases):
             g = f[f"conditions/{c}/realisations/0"] if len(cases) > 1 else f["realisations/0"]
             if "error" in g.attrs:
                 case.error = str(g.attrs["error"]).split("\nTraceback")[0]
                 continue
-            roll = g["roll"][()]
+            roll = verify_realisation(path, g, g.name)["roll"]
             case.event = str(g.attrs["event"])
             case.max_roll = float(np.max(np.abs(roll)))
             tail = roll[2 * roll.size // 3:]

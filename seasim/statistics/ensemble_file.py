@@ -142,8 +142,10 @@ def open_ensemble(path, mode: str = "r"):
     try:
         return h5py.File(path, mode, libver="latest") if mode != "r" else h5py.File(path, "r")
     except (OSError, RuntimeError, KeyError, ValueError) as exc:
-        if isinstance(exc, BlockingIOError) or "lock" in str(exc).lower():
-            raise
+        if isinstance(exc, BlockingIOError) or "unable to lock" in str(exc).lower():
+            raise EnsembleFileError(f"{path}", "locked by another process", "a file no one is writing",
+                                    "Another program (a running seasim ensemble?) has it open for writing: "
+                                    "wait for it to finish, or read a copy.") from None
         raise _damaged(path, f"not readable as HDF5 ({type(exc).__name__}: {str(exc)[:80]})") from None
 
 
@@ -178,7 +180,9 @@ def read_roll_ensemble(path, condition: int | None = None) -> RollEnsemble:
     try:
         with f:
             return _read(f, path, condition)
-    except (OSError, RuntimeError, KeyError) as exc:
+    except StatisticsInputError:
+        raise
+    except (OSError, RuntimeError, KeyError, ValueError, TypeError) as exc:
         raise _damaged(path, f"unreadable ({type(exc).__name__}: {str(exc)[:80]})") from None
 
 
