@@ -110,7 +110,7 @@ def case_statistics(path: Path, *, discard_s: float):
     from seasim.statistics.ensemble_file import read_roll_ensemble
 
     ens = read_roll_ensemble(path)
-    return ens, ensemble_statistics(ens.roll, ens.dt, discard=discard_s)
+    return ens, ensemble_statistics(ens.records, ens.dt, ends=ens.ends, discard=discard_s)
 
 
 def summary_row(name: str, ens, stats) -> dict:
@@ -118,7 +118,7 @@ def summary_row(name: str, ens, stats) -> dict:
     e, m = stats.ergodicity, stats.moments
     d = {
         "case": name,
-        "n": int(ens.roll.shape[0]),
+        "n": len(ens.records),
         "verdict": "ergodic" if e.ergodic else "NON-ergodic",
         "cochran_q": float(e.homogeneity_q),
         "p_value": float(e.homogeneity_p_value),

@@ -116,7 +116,7 @@ def _text_report(d: dict) -> str:
         f"{100 * e['containing_ensemble_fraction']:.0f} %",
         f"distribution: skewness {m['skewness']:.3g} +- {m['skewness_standard_error']:.2g}, excess kurtosis "
         f"{m['excess_kurtosis']:.3g} +- {m['excess_kurtosis_standard_error']:.2g}",
-        f"threshold {x['threshold_deg']:g} deg: P(exceeded within {x['horizon_s']:g} s) "
+        f"threshold {x['threshold_deg']:g} deg: P(exceeded in the {x['horizon_s']:g} s analysed) "
         f"{x['probability_ever_exceeded']:.3g} [{lo:.3g}, {hi:.3g}] ({x['probability_ever_exceeded_method']}); "
         f"{x['n_censored']} realisations never exceed it",
         f"  time fraction {x['pooled_time_fraction']:.4g} (Gaussian {x['gaussian_time_fraction']:.4g}); up-crossing "

@@ -27,10 +27,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import special, stats
+from scipy import special
 
 from .errors import StatisticsInputError, as_records, require_positive
-from .survival import FirstExceedance, RecordEnd, end_kind, first_exceedance, kaplan_meier  # noqa: F401
+from .survival import end_kind, first_exceedance, kaplan_meier  # noqa: F401  (kaplan_meier: re-exported)
 
 
 def rice_upcrossing_rate(level: float, m0: float, m2: float) -> float:

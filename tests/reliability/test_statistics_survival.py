@@ -141,6 +141,6 @@ def test_seasim_stats_prints_the_early_ends_and_the_survival_estimate(capsizing_
     assert cli.main(["stats", str(path), "--plot", str(tmp_path / "plots")]) == 0
     out = capsys.readouterr().out
     assert "3 of 4 ended early: capsize: 0 at 41 s, 2 at 60 s, 3 at 80 s" in out
-    assert "P(exceeded within 120 s) 1 [0.398, 1]" in out
+    assert "P(exceeded in the 120 s analysed) 1 [0.398, 1]" in out
     assert "first 0 s discarded (ramp_s 0 s)" in out
     assert (tmp_path / "plots" / "roll_variance_intervals.png").stat().st_size > 0
