@@ -148,6 +148,9 @@ def test_resume_into_a_truncated_file_is_refused_and_leaves_it_alone(box_file, t
     err = capsys.readouterr().err
     assert rc == 2 and str(out) in err and "--no-resume" in err and "Traceback" not in err
     assert out.read_bytes() == data and not Path(str(out) + ".lock").exists()
+    assert cli.main(["stats", str(out)]) == 2  # and seasim stats says what is wrong with it
+    err = capsys.readouterr().err
+    assert str(out) in err and "Traceback" not in err and ("run the ensemble again" in err or "first" in err)
 
 
 def test_a_second_ensemble_into_the_same_file_is_told_who_writes_it(tmp_path, capsys):

@@ -144,3 +144,20 @@ def test_seasim_stats_prints_the_early_ends_and_the_survival_estimate(capsizing_
     assert "P(exceeded in the 120 s analysed) 1 [0.398, 1]" in out
     assert "first 0 s discarded (ramp_s 0 s)" in out
     assert (tmp_path / "plots" / "roll_variance_intervals.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize("duration, kept", [(1000.0, False), (250.0, True)])
+def test_default_discard_is_the_ramp_and_the_initial_heel_transient(tmp_path, capsys, duration, kept):
+    t = np.arange(int(duration / 0.5)) * 0.5
+    rng = np.random.default_rng(1)
+    rolls = [np.radians(5.0) * np.sin(2 * np.pi * t / T_ROLL + p) for p in rng.uniform(0, 6, 3)]
+    path = write_roll_ensemble(tmp_path / "e.h5", t, np.array(rolls) + 1e-4 * rng.standard_normal((3, t.size)),
+                               scenario={"sea": {"ramp_s": 30.0}, "run": {"initial_roll_deg": 5.0}})
+    discard, why = read_roll_ensemble(path).default_discard_s()
+    if kept:  # 5 roll periods (125 s) + the ramp would leave less than half of 250 s: the heel is kept
+        assert discard == 30.0 and "transient kept" in why
+    else:
+        assert discard == pytest.approx(30.0 + 5 * T_ROLL, abs=5 * 0.5) and "5 x roll period" in why
+    assert cli.main(["stats", str(path)]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert f"first {round(discard / 0.5) * 0.5:g} s discarded (ramp_s 30 s + initial-heel (5 deg)" in first
