@@ -64,8 +64,9 @@ def as_ensemble(field: str, x: object, min_samples: int = 8) -> np.ndarray:
     """An ensemble as a contiguous 2-D float64 array (realisation, time).
 
     Accepts a 2-D array or a sequence of equal-length 1-D arrays. Realisations of
-    unequal length are refused (cut them to a common length first: the
-    statistics compare realisations of one duration).
+    unequal length are refused here: the functions that take records of their own
+    lengths use :func:`as_records` (cutting a capsized record's companions to its
+    length would throw away the exceedances after it).
     """
     if isinstance(x, np.ndarray):
         a = np.asarray(x, dtype=float)
@@ -78,7 +79,8 @@ def as_ensemble(field: str, x: object, min_samples: int = 8) -> np.ndarray:
         if len(lengths) != 1:
             raise StatisticsInputError(field, f"realisations of shapes {lengths[:4]}",
                                        "realisations of one common length",
-                                       "Cut every realisation to the shortest length before the statistics.")
+                                       "Pass records of unequal length (e.g. capsized runs) to ensemble_statistics, "
+                                       "which keeps each at its own length.")
         a = np.asarray(np.stack([np.asarray(r, dtype=float) for r in seq]), dtype=float)
     if a.ndim == 1:
         a = a[None, :]
@@ -113,10 +115,4 @@ def as_records(field: str, x: object, min_samples: int = 8) -> list[np.ndarray]:
     if len(seq) == 0:
         raise StatisticsInputError(field, "an empty list", "at least one realisation",
                                    "Pass a list of roll time series, one per realisation.")
-    out = []
-    for i, r in enumerate(seq):
-        try:
-            out.append(as_time_series(f"{field}[{i}]", r, min_samples))
-        except StatisticsInputError as exc:
-            raise exc from None
-    return out
+    return [as_time_series(f"{field}[{i}]", r, min_samples) for i, r in enumerate(seq)]

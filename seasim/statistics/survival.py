@@ -117,17 +117,17 @@ class FirstExceedance:
         return ~self.observed
 
 
-def first_exceedance(first_in_record_s, record_length_s, ends_failure, *, horizon_s: float,
+def first_exceedance(first_in_record_s, observed_to_s, ends_failure, *, horizon_s: float,
                      confidence: float, tolerance_s: float) -> FirstExceedance:
     """Survival of the time to first exceedance.
 
     first_in_record_s: per realisation, the first in-record exceedance time (NaN: none);
-    record_length_s: the analysed length of each record (s); ends_failure: True where
-    the record ended in a failure (capsize) at its end; horizon_s: D; tolerance_s: a
-    censoring time within this of D counts as observed to D (one sample).
+    observed_to_s: the time of each record's last sample (s); ends_failure: True where
+    the record ended in a failure (capsize) there; horizon_s: D; tolerance_s: a
+    censoring time within this of D counts as observed to D (about one sample).
     """
     first = np.asarray(first_in_record_s, dtype=float)
-    length = np.asarray(record_length_s, dtype=float)
+    length = np.asarray(observed_to_s, dtype=float)
     fail = np.asarray(ends_failure, dtype=bool)
     seen = np.isfinite(first)
     observed = seen | fail
