@@ -4,7 +4,9 @@ Reads the TOML (every misspelt key, missing field and bad value is reported at
 once), builds the ship (the hull from the library or a file, its loading
 condition, the hydrostatics at the draft: GM must be positive and match any
 stated gm_m) and the sea (the spectrum, its seeded realisation and the
-frequency grid's repeat period against the run's duration). Exits 0 when the
+frequency grid's repeat period against the run's duration), and says whether the
+ship's hydrodynamic database (``database = "library"``) is shipped, cached or must
+first be computed by Capytaine (how long, where it is saved). Exits 0 when the
 scenario is valid, 2 when it is not.
 """
 
@@ -46,9 +48,15 @@ def run(args) -> int:
             "steps": int(round(run_spec.duration / run_spec.dt)),
             "dofs": list(run_spec.dofs),
             "initial_roll_deg": math.degrees(run_spec.initial_roll),
+            "forces": list(run_spec.forces),
         },
         "warnings": [str(w.message) for w in caught],
     }
+    plan = _database_plan(scenario, ship)
+    if plan is not None:
+        report["database"] = {"found": str(plan.found) if plan.found else None,
+                              "must_compute": plan.must_compute, "cache_path": str(plan.cache_path),
+                              "estimate_s": plan.estimate_s, "message": plan.message()}
     if args.json:
         print(json.dumps(report, indent=2, default=float))
         return 0
@@ -57,9 +65,21 @@ def run(args) -> int:
         print(f"[{section}]")
         for key, value in report[section].items():
             print(f"  {key:<22} {_format(value)}")
+    if plan is not None:
+        print(f"[database]\n  {plan.message()}")
     for text in report["warnings"]:
         print(f"warning: {text}")
     return 0
+
+
+def _database_plan(scenario, ship):
+    """The plan of the ship's own database if a force uses database = "library", else None."""
+    from seasim.scenario import tables
+    from seasim.scenario.hydro_database import database_plan
+
+    if any(scenario.force_settings.get(n, {}).get("database") == "library" for n in tables.DATABASE_FORCES):
+        return database_plan(ship)
+    return None
 
 
 def _format(value) -> str:

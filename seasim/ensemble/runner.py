@@ -84,9 +84,12 @@ def run_ensemble(scenario, *, n_realisations: int, output, conditions=None, work
     conds = check_conditions(conditions)
     # a condition that does not parse is the user's error: say so now, not once per realisation
     from seasim.ensemble.conditions import realisation_scenario
-    for c, cond in enumerate(conds):
-        realisation_scenario(scenario.raw, cond, 0, source=f"{scenario.source} (condition {c}: {cond})",
-                             base_dir=str(scenario.ship.base_dir), duration=duration)
+    checked = [realisation_scenario(scenario.raw, cond, 0, source=f"{scenario.source} (condition {c}: {cond})",
+                                    base_dir=str(scenario.ship.base_dir), duration=duration)
+               for c, cond in enumerate(conds)]
+    # the ship's own hydrodynamic database: computed here once (if it must be), not in every worker
+    from seasim.scenario.hydro_database import ensure_library_databases
+    ensure_library_databases(checked, progress=bool(progress))
     store = EnsembleStore(output, scenario_json=json.dumps(scenario.raw, sort_keys=True), source=scenario.source,
                           conditions=conds, base_seed=scenario.sea.seed, n_realisations=n_realisations,
                           duration=duration, resume=resume, scenario_text=_scenario_text(scenario))

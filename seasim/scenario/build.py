@@ -76,25 +76,36 @@ def realisation_of(scenario: Scenario) -> spectra.WaveRealisation | None:
 
 
 def simulation_of(scenario: Scenario, ship=None, *, duration: float | None = None, calm: bool = False,
-                  initial_roll: float | None = None):
+                  initial_roll: float | None = None, progress: bool = True, say=None):
     """The prepared time-domain simulation of a scenario (``seasim.simulator.Simulation``).
 
     ship: a ``ShipCondition`` (default: built from ``[ship]``); duration [s] overrides [run];
     calm: ignore [sea] (a roll decay); initial_roll [rad] overrides [run] initial_roll_deg.
+    A ``database = "library"`` not shipped or cached is computed by Capytaine first: ``say``
+    (default: print to stderr) tells where, how long and where it is saved; ``progress``
+    shows the solve's bar.
     """
+    if say is None:
+        import sys
+
+        def say(text):
+            print(text, file=sys.stderr, flush=True)
     from seasim.ship import ship_from_spec
     from seasim.simulator import build_simulation
 
     ship = ship if ship is not None else ship_from_spec(scenario.ship, source=scenario.source)
     run = scenario.run
     settings = {k: dict(v) for k, v in scenario.force_settings.items()}
+    own = None
     for table in settings.values():
         if table.get("database") == "library":
             # the ship's own database: shipped with seasim for the library loading
             # conditions, else found in the user cache, else computed by Capytaine (minutes)
-            from seasim.radiation.database import ship_radiation_database
+            if own is None:
+                from seasim.scenario.hydro_database import library_database
 
-            table["database"] = ship_radiation_database(ship)
+                own = library_database(ship, progress=progress, say=say)
+            table["database"] = own
         elif "database" in table:
             path = Path(table["database"])
             table["database"] = str(path if path.is_absolute() else Path(scenario.ship.base_dir) / path)

@@ -4,7 +4,8 @@
 
 Every problem of a file is reported at once in one :class:`ScenarioError`
 naming the file, the key, the value and the fix. Physically doubtful settings
-(a time step above T_p/20, a steep regular wave) give a :class:`ScenarioWarning`.
+(a time step above T_p/20, a steep regular wave, heave or pitch free without a
+radiation model) give a :class:`ScenarioWarning`.
 Checks that need the hull (GM, draft against the mesh) are done when the ship is
 built, by :func:`seasim.scenario.build.build_ship`.
 """
@@ -194,6 +195,7 @@ def parse_scenario(data: dict[str, Any], *, source: str = "<scenario>", base_dir
         record_every=run["record_every"],
     )
     _warn_doubtful(sea_spec, run_spec, source)
+    _warn_incomplete_model(run_spec, source)
     return Scenario(
         source=source,
         title=top.get("title") or "",
@@ -232,6 +234,10 @@ def _check_forces(raw: Any, run: dict[str, Any], p: list[str]) -> dict[str, dict
                     settings_mode(table)
                 except ForceSettingError as exc:
                     p.append(str(exc))
+    for name in tables.DATABASE_FORCES:
+        if name in selected:
+            # the ship's own database unless a file is named (resolved when the ship is built)
+            out.setdefault(name, {}).setdefault("database", "library")
     rd = out.get("roll_damping", {})
     model = rd.get("model", "fraction_of_critical")
     ikeda_only = ("roll_amplitude_deg", "bilge_keel_length_m", "bilge_keel_breadth_m", "out_of_range")
@@ -355,6 +361,30 @@ def _check_ship(ship: dict[str, Any], raw: Any, p: list[str]) -> None:
     if kg is not None and draft is not None and kg > 4.0 * draft:
         p.append(f"[ship] kg_m = {kg} is more than 4 times draft_m = {draft}: no ship is stable like that; "
                  "check the units and the reference (KG is measured from the keel)")
+
+
+def missing_radiation(run: RunSpec) -> list[str]:
+    """The free DOFs (heave, pitch) that have no radiation model in ``run.forces``."""
+    if any(f in run.forces for f in tables.RADIATION_FORCES):
+        return []
+    return [d for d in ("heave", "pitch") if d in run.dofs]
+
+
+def _warn_incomplete_model(run: RunSpec, source: str) -> None:
+    """Heave or pitch free without radiation: say what is missing and what it does."""
+    free = missing_radiation(run)
+    if not free:
+        return
+    diffraction = "" if "diffraction" in run.forces else (
+        " Diffraction is left out too: the wave forces are Froude-Krylov only, without the scattered-wave part.")
+    warnings.warn(
+        f"{source}: [run] forces = {list(run.forces)} has no radiation model while {' and '.join(free)} "
+        f"{'is' if len(free) == 1 else 'are'} free: heave and pitch get no added mass and no wave (radiation) "
+        "damping, so their resonant response is too large and lightly damped, and the roll added inertia A44 "
+        "is missing from the roll period and from a fraction-of-critical roll damping. The heave and pitch "
+        "motions modulate GM, so parametric roll comes out wrong too." + diffraction + " Add "
+        '"radiation_state_space" (and "diffraction") to [run] forces: they use the ship\'s own database '
+        '(database = "library") unless a file is named.', ScenarioWarning, stacklevel=3)
 
 
 def _warn_doubtful(sea: SeaSpec, run: RunSpec, source: str) -> None:

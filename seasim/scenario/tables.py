@@ -20,7 +20,35 @@ SEA_KINDS = ("irregular", "regular", "calm")
 FORCE_NAMES = ("hydrostatics_froude_krylov", "gravity", "roll_damping", "radiation_state_space",
                "radiation_convolution", "speed_controller", "autopilot", "anti_roll_tank",
                "diffraction")
-DEFAULT_FORCES = ("hydrostatics_froude_krylov", "gravity", "roll_damping")
+#: the complete model, what a scenario runs unless [run] forces says otherwise: nonlinear
+#: Froude-Krylov and hydrostatics, gravity, viscous roll damping, radiation (added mass
+#: and wave damping, state-space memory) and diffraction from the ship's own database
+DEFAULT_FORCES = ("hydrostatics_froude_krylov", "gravity", "roll_damping", "radiation_state_space",
+                  "diffraction")
+#: the force models that read a hydrodynamic database (seasim bem)
+DATABASE_FORCES = ("radiation_state_space", "radiation_convolution", "diffraction")
+RADIATION_FORCES = ("radiation_state_space", "radiation_convolution")
+#: what each force model needs, for the scenario reference (docs/scenario-reference.md)
+FORCE_NEEDS = {
+    "hydrostatics_froude_krylov": "the hull mesh (integrated over the instantaneous wetted surface)",
+    "gravity": "the ship's mass and KG",
+    "roll_damping": "the [forces.roll_damping] model settings (default 5 % of critical, on I44 + A44 when a "
+                    "radiation model gives A44)",
+    "radiation_state_space": "a hydrodynamic database about the ship's G (database = \"library\": shipped, cached "
+                             "or computed by Capytaine once)",
+    "radiation_convolution": "a hydrodynamic database about the ship's G (as radiation_state_space; direct "
+                             "convolution of K(t), slower)",
+    "diffraction": "a hydrodynamic database about the ship's G with diffraction forces (as radiation_state_space)",
+    "speed_controller": "surge free (keeps the ship at [run] speed_kn)",
+    "autopilot": "yaw free (keeps the ship on [run] heading_deg)",
+    "anti_roll_tank": "one of three ways of giving the tank: Lloyd's coefficients, its geometry, or mass_fraction "
+                      "(a tank tuned to the ship's roll frequency)",
+}
+#: what database = "library" means (also in the scenario reference)
+LIBRARY_DATABASE = ("the ship's own database: a file in seasim/data/bem/ or the user cache ($SEASIM_CACHE/bem, "
+                    "else ~/.cache/seasim/bem) whose cache key (mesh, draft, trim, G, frequencies, headings) "
+                    "matches the ship; otherwise Capytaine computes it once (minutes) and saves it in the user "
+                    "cache")
 PRESSURE_MODELS = ("wheeler_stretching", "vertical_extrapolation")
 ROLL_DAMPING_MODELS = ("fraction_of_critical", "polynomial", "ikeda")
 
@@ -154,16 +182,19 @@ FORCE_TABLES = {
     },
     "gravity": {},
     "radiation_state_space": {
-        "database": Field(str, "radiation database (HDF5, seasim bem) computed about the ship's G, relative to the "
-                          "scenario", required=True, example='"kcs-3k.h5"'),
+        "database": Field(str, "radiation database: \"library\" (the ship's own, see below) or an HDF5 file "
+                          "of seasim bem computed about the ship's G, relative to the scenario", default="library",
+                          example='"kcs-3k.h5"'),
     },
     "radiation_convolution": {
-        "database": Field(str, "radiation database (HDF5, seasim bem) computed about the ship's G, relative to the "
-                          "scenario", required=True, example='"kcs-3k.h5"'),
+        "database": Field(str, "radiation database: \"library\" (the ship's own, see below) or an HDF5 file "
+                          "of seasim bem computed about the ship's G, relative to the scenario", default="library",
+                          example='"kcs-3k.h5"'),
     },
     "diffraction": {
-        "database": Field(str, "hydrodynamic database (HDF5, seasim bem) computed about the ship's G, relative to "
-                          "the scenario", required=True, example='"kcs-3k.h5"'),
+        "database": Field(str, "hydrodynamic database: \"library\" (the ship's own, see below) or an HDF5 file "
+                          "of seasim bem computed about the ship's G, relative to the scenario", default="library",
+                          example='"kcs-3k.h5"'),
     },
     "speed_controller": {
         "time_constant_s": Field(float, "time constant of the speed loop, s", default=20.0, minimum=0.0,

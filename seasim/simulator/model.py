@@ -26,7 +26,14 @@ from seasim.kernels.rigid_body import N_RIGID, free_inverse_mass
 from seasim.kernels.wave_components import WaveComponents
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
-DEFAULT_FORCES = ("hydrostatics_froude_krylov", "gravity", "roll_damping")
+#: the complete model, what scenarios run by default: nonlinear Froude-Krylov and
+#: hydrostatics, gravity, roll damping, radiation memory and diffraction (the last two read
+#: the ship's hydrodynamic database: force_settings[name]["database"])
+DEFAULT_FORCES = ("hydrostatics_froude_krylov", "gravity", "roll_damping", "radiation_state_space",
+                  "diffraction")
+#: the forces that need no hydrodynamic database, :func:`build_simulation`'s default so that
+#: any mesh runs at once; heave and pitch then have no added mass and no wave damping
+MINIMAL_FORCES = ("hydrostatics_froude_krylov", "gravity", "roll_damping")
 DEFAULT_CAPSIZE_ROLL = math.radians(70.0)
 STATE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw", "u", "v", "w", "p", "q", "r")
 
@@ -146,7 +153,7 @@ def body_origin_pose(state: np.ndarray, cg_body: np.ndarray) -> np.ndarray:
 
 
 def build_simulation(ship=None, waves=None, *, context: ForceContext | None = None,
-                     forces=DEFAULT_FORCES, force_settings: dict | None = None, dofs=DOF_NAMES,
+                     forces=MINIMAL_FORCES, force_settings: dict | None = None, dofs=DOF_NAMES,
                      speed: float = 0.0, heading: float = math.pi, dt: float = 0.05, duration: float = 600.0,
                      initial_roll: float = 0.0, initial_state=None, record_every: int = 1,
                      roll_limit: float = DEFAULT_CAPSIZE_ROLL,
@@ -154,7 +161,9 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     """Prepare a run of ``ship`` (a ShipCondition; or give ``context``) in ``waves``
     (a spectra realisation, a component dict, WaveComponents or None for calm water).
 
-    forces: names of ``seasim.forces`` modules; force_settings: {name: {key: value}};
+    forces: names of ``seasim.forces`` modules (default :data:`MINIMAL_FORCES`: no radiation, no
+    diffraction; :data:`DEFAULT_FORCES` with each database given is the complete model);
+    force_settings: {name: {key: value}};
     dofs: free DOF names (others fixed at their initial body velocity); speed U [m/s];
     heading mu [rad] (pi: head seas); dt, duration [s]; initial_roll [rad] added to the
     equilibrium; initial_state (12,) replaces the equilibrium; record_every [steps];
@@ -231,5 +240,5 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
                                 "roll_limit_rad": float(roll_limit), "pressure_model": pressure_model})
 
 
-__all__ = ["DEFAULT_FORCES", "DOF_NAMES", "Simulation", "SimulationSetupError", "body_origin_pose",
+__all__ = ["DEFAULT_FORCES", "DOF_NAMES", "MINIMAL_FORCES", "Simulation", "SimulationSetupError", "body_origin_pose",
            "build_simulation", "equilibrium_state", "ship_context", "ForceSettingError"]
