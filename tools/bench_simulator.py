@@ -3,7 +3,7 @@
     PYTHONPATH=. .venv/bin/python tools/bench_simulator.py [--hull kcs] [--resolution 1k 3k 10k]
         [--components 50 100 200] [--grid equal-wavenumber] [--quadrature vertices] [--dofs 6]
 
-Issue 6 target: 6-DOF, ~3k triangles, 100 long-crested components, dt = 0.05 s at >= 50 x real time.
+Target: 6-DOF, ~3k triangles, 100 long-crested components, dt = 0.05 s at >= 50 x real time.
 
 KCS 3k-triangle mesh in a JONSWAP head sea (Hs 7 m, Tp 13 s) with N components at 10 kn;
 3-DOF (heave, roll, pitch) and 6-DOF; both pressure quadratures of the Froude-Krylov

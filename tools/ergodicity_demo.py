@@ -1,4 +1,4 @@
-"""Issue 7, first "must show": the same tests call a linear roll ensemble ergodic and
+"""Ergodicity demonstration: the same tests call a linear roll ensemble ergodic and
 Gaussian and a parametric-roll ensemble non-ergodic and non-Gaussian.
 
 Two SIMULATED ensembles of the KCS (library hull, 1k mesh, design loading), 3 DOF

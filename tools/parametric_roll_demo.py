@@ -1,4 +1,4 @@
-"""Parametric-roll demonstrations (issue 6, "What it must show"): simulator vs criteria.
+"""Parametric-roll demonstrations: simulator vs criteria.
 
 Runs the time-domain simulator (``seasim.scenario.build.simulation_of`` +
 ``seasim.simulator.run_simulation``) on regular head-wave scenarios and sets each run

@@ -9,7 +9,7 @@ import seasim.cli as cli
 
 @pytest.fixture(autouse=True)
 def only_criteria_command(monkeypatch):
-    # Isolate from sibling commands still being written; the lead lists this module.
+    # Isolate from the other commands: only this module is registered.
     monkeypatch.setattr(cli, "_COMMAND_MODULES", ["seasim.cli.criteria"])
 
 

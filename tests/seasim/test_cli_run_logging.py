@@ -21,6 +21,7 @@ duration_s = 10.0
 dt_s = 0.1
 dofs = ["heave", "roll", "pitch"]
 initial_roll_deg = 2.0
+forces = ["hydrostatics_froude_krylov", "gravity", "roll_damping"]  # the box has no database: no radiation
 """
 
 

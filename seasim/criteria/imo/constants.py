@@ -1,27 +1,23 @@
 """Constants of the IMO second-generation intact stability criteria for parametric roll
 (Interim Guidelines, MSC.1/Circ.1627, 2020), in one named place.
 
-**Provenance.** The numbers are as recalled in the project's criteria notes (criteria.md
-section 8: "as recalled from the Interim Guidelines; treat the Circular as the
-authority"); the Circular itself was not available while this was written. The tests
-check what can be checked: the W_i sum to 1 and equal the T_z marginals of the IACS
-Rec. 34 North Atlantic scatter table (``spectra.north_atlantic_scatter``), and the
-lambda_i follow from lambda = g (1.0864 T_z)^2 / (2 pi) with T_z the table's bin centres.
-The H_i cannot be checked here.
+**Source and status.** The numbers are those of the Circular as recalled (not copied
+from its text): the parametric-roll paragraphs of MSC.1/Circ.1627 and of its explanatory
+notes (MSC.1/Circ.1652, 2023) were not available to check them against, only the
+documents' title pages. Two independent recollections agree on every value below:
+S_w = 0.0167; d_L with 0.25 d_full; the applicability ratio 1.0; R_PR = 1.87 (sharp
+bilge), else 0.17 + {0.425, 10.625 C_m - 9.775, 0.2} (100 A_k / (L B)) for C_m > 0.96,
+0.94-0.96, < 0.94, with 100 A_k / (L B) <= 4 (the 0.0125 jump at C_m = 0.94 is, as
+recalled, in the Circular's pieces themselves, not a transcription slip here; a
+continuous middle piece would be 11.25 C_m - 10.375); R_PR1 = 0.06, R_PR2 = 0.025;
+K = 1, 0.866, 0.5; the 25 deg limit; the 16 wave cases (W_i, lambda_i, H_i as tabulated).
 
-**Check of 2026-12-17 (issue 4, second check).** The search tool was asked for the
-Circular and its explanatory notes (MSC.1/Circ.1652, 2023): it found their title pages
-(scribd copies of SDC 7/16 annex 5 and of MSC.1/Circ.1652) and imorules.com's index of
-the Circular's chapter 2, but not the parametric-roll paragraphs, so no number here could
-be confirmed against the text. The author's independent recollection of the Circular
-agrees with every value below: S_w = 0.0167; d_L with 0.25 d_full; the applicability
-ratio 1.0; R_PR = 1.87 (sharp bilge), else 0.17 + {0.425, 10.625 C_m - 9.775, 0.2}
-(100 A_k / (L B)) for C_m > 0.96, 0.94-0.96, < 0.94, with 100 A_k / (L B) <= 4 (the
-0.0125 jump at C_m = 0.94 is, as recalled, in the Circular's pieces themselves, not a
-transcription slip here; a continuous middle piece would be 11.25 C_m - 10.375);
-R_PR1 = 0.06, R_PR2 = 0.025; K = 1, 0.866, 0.5; the 25 deg limit; the 16 wave cases
-(W_i, lambda_i, H_i as tabulated). The W_i and lambda_i are also checked against the
-scatter table (tests/seasim/criteria/test_imo_constants.py). Still "as recalled".
+What is checked against an independent source: the W_i sum to 1 and equal the T_z
+marginals of the IACS Rec. 34 North Atlantic scatter table
+(``spectra.north_atlantic_scatter``), and the lambda_i follow from
+lambda = g (1.0864 T_z)^2 / (2 pi) with T_z the table's bin centres
+(tests/seasim/criteria/test_imo_constants.py). The H_i are not checked. Treat the
+Circular as the authority.
 
 SI units: metres, seconds, m/s^2; angles in radians (the 25 deg limit is kept in both).
 """

@@ -8,10 +8,10 @@ Schiff und Hafen 6 - citation as recalled). The concept is the basis of the IMO
 level-2 parametric-roll second check and of recent work on parametric roll in
 irregular seas, e.g. Katsumura, Dostal, Kono, Maruyama, Sakai, Maki (2024), "Validation
 of theoretical estimation methods ... parametric roll amplitude in long-crested
-irregular waves", arXiv:2407.02728 (found with the search tool; its formula text was
-not readable there). The Circular's own text was not available either: the formula
-below is derived from Grim's definition, not copied, and should be checked against
-MSC.1/Circ.1627 before a C2 is built on it.
+irregular waves", arXiv:2407.02728 (its formula text was not available to compare
+with). Nor was the Circular's own text: the formula below is derived from Grim's
+definition, not copied, and should be checked against MSC.1/Circ.1627 before a C2 is
+built on it.
 
 Derivation. The constant and cos(2 pi x/L) are orthogonal on -L/2..L/2, so
 zeta_eff = (2/L) int zeta(x) cos(2 pi x/L) dx. For a long-crested component

@@ -10,8 +10,8 @@ GM(H_i, lambda_i) is the mean of GM over the crest positions (LCG and every 0.1
 lambda_i), dGM = (GM_max - GM_min) / 2, from a hook ``gm_in_wave(wave_length,
 wave_height, crest_x) -> GM``; GM the calm-water GM; R_PR as at level 1.
 
-The denominator of dGM / GM: the project brief and criteria.md write "GM" (calm); the
-author's recollection of the Circular is GM(H_i, lambda_i), the mean in the wave.
+The denominator of dGM / GM: Shin et al.'s reduction uses the calm-water GM; the
+Circular, as recalled, uses GM(H_i, lambda_i), the mean in the wave.
 ``ratio_basis`` selects ("calm", the default, or "wave_mean") and the result carries C1
 both ways. Where GM(H_i, lambda_i) <= 0 V_PRi is undefined and C_i = 1.
 

@@ -4,12 +4,11 @@ in one named place: :class:`SecondCheckSettings`.
 **What is the Circular's and what is chosen here.** The structure of C2 (seven terms:
 head seas at K_i V_S and at zero speed, following seas at K_i V_S, K = 1, 0.866, 0.5;
 each term the sum of the IACS Rec. 34 weights of the sea states where the roll exceeds
-25 deg; not vulnerable if C2 <= R_PR2 = 0.025) is the Circular's, as recalled in the
-project's criteria notes (criteria.md section 8) and in
-:mod:`seasim.criteria.imo.constants`. The Circular's own text for the roll equation,
+25 deg; not vulnerable if C2 <= R_PR2 = 0.025) is the Circular's, as recalled (see
+:mod:`seasim.criteria.imo.constants`). The Circular's own text for the roll equation,
 the effective wave and the run settings (and its explanatory notes, MSC.1/Circ.1652 of
-2023) could not be read here: the search tool found both documents' title pages only
-(scribd copies), not their parametric-roll paragraphs. Every setting below is therefore
+2023) were not available to check against, only both documents' title pages. Every
+setting below is therefore
 marked either "as recalled" (the author's memory of the Circular, not confirmed) or
 "chosen" (a modelling choice of this project, with its reason). Check them against the
 Circular before relying on a verdict.

@@ -17,7 +17,7 @@ DATA = Path(__file__).resolve().parents[2] / "data" / "kvlcc2-roll-decay" / "mod
 
 @pytest.fixture(autouse=True)
 def only_decay_command(monkeypatch):
-    # until the lead lists "seasim.cli.decay" in seasim.cli._COMMAND_MODULES, register it alone
+    # register this command alone, isolated from the other commands
     monkeypatch.setattr(seasim.cli, "_COMMAND_MODULES", ["seasim.cli.decay"])
 
 

@@ -4,8 +4,8 @@ Full-scale particulars from the dataset's parameter file: GM = 5.73 m, kxx = 23.
 (dry, about the CG), g = 9.81 m/s^2. The dry estimate 2 pi kxx / sqrt(g GM) = 19.44 s
 leaves out the added inertia A44, so the measured period must be longer; the ratio gives
 (I44 + A44) / I44 = (T_measured / T_dry)^2 (same GM: the model floats at the same
-condition). The regression values below were produced by this analysis on these files
-(see the lead's report); their tolerances are far below the test-to-test scatter, so they
+condition). The regression values below were produced by this analysis on these files;
+their tolerances are far below the test-to-test scatter, so they
 catch a change of the algorithm, not of the ship.
 """
 

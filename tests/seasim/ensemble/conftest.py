@@ -29,6 +29,7 @@ duration_s = 20.0
 dt_s = 0.2
 dofs = ["heave", "roll", "pitch"]
 initial_roll_deg = 2.0
+forces = ["hydrostatics_froude_krylov", "gravity", "roll_damping"]  # the box has no database: no radiation
 [forces.roll_damping]
 model = "fraction_of_critical"
 zeta = 0.05

@@ -1,4 +1,4 @@
-"""Issue 7, first "must show", on SIMULATED ensembles (tools/ergodicity_demo.py).
+"""Ergodicity and Gaussianity of SIMULATED ensembles (tools/ergodicity_demo.py).
 
 The same statistics (Cochran's homogeneity test on the log-variances of the
 realisations, excess kurtosis against its between-realisation standard error) must call

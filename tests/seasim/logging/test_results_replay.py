@@ -24,6 +24,7 @@ height_m = 3.0
 length_m = 100.0
 [run]
 duration_s = 30.0
+forces = ["hydrostatics_froude_krylov", "gravity", "roll_damping"]  # the box has no database: no radiation
 dt_s = 0.1
 """
 N = 301

@@ -1,4 +1,4 @@
-"""Parametric roll with the simulator, beside the criteria (issue 6, "What it must show").
+"""Parametric roll with the simulator, beside the criteria.
 
 Every case is simulated (``tools/parametric_roll_demo.py: run_case``: scenario ->
 ``simulation_of`` -> ``run_simulation``) and measured from the recorded roll and the

@@ -27,6 +27,7 @@ duration_s = 10.0
 dt_s = 0.05
 dofs = ["heave", "roll", "pitch"]
 initial_roll_deg = 2.0
+forces = ["hydrostatics_froude_krylov", "gravity", "roll_damping"]  # the box has no database: no radiation
 [forces.roll_damping]
 model = "fraction_of_critical"
 zeta = 0.05
@@ -67,7 +68,7 @@ def test_scenario_runs_and_cli_writes_result(tmp_path):
 
 
 def test_force_table_for_an_unselected_force_is_an_error(tmp_path):
-    text = SCENARIO.replace('initial_roll_deg = 2.0', 'initial_roll_deg = 2.0\nforces = ["hydrostatics_froude_krylov", "gravity"]')
+    text = SCENARIO.replace('"gravity", "roll_damping"]  # the box', '"gravity"]  # the box')
     with pytest.raises(ScenarioError, match=r"\[forces.roll_damping\] is set but 'roll_damping' is not in"):
         load_scenario(write(tmp_path, text))
 

@@ -13,7 +13,7 @@ from seasim.statistics.ensemble_file import read_roll_ensemble, write_roll_ensem
 
 @pytest.fixture(autouse=True)
 def only_stats_command(monkeypatch):
-    # Until the lead lists seasim.cli.stats in _COMMAND_MODULES, and to isolate from siblings.
+    # Register this command alone, isolated from the other commands.
     monkeypatch.setattr(cli, "_COMMAND_MODULES", ["seasim.cli.stats"])
 
 
