@@ -93,8 +93,13 @@ def plot_realisation(realisation, target_sea_state, duration, dt, path):
     ax1, ax2 = fig.subplots(2, 1)
     w_hi = float(realisation.omega.max()) * 1.1
     keep = est.omega <= w_hi
+    record = z[t >= realisation.ramp_duration] if np.count_nonzero(t >= realisation.ramp_duration) >= 16 else z
+    # the area of a Hann-windowed, half-overlapping Welch estimate weights the middle of
+    # each segment and the record's ends less: 4 sqrt(its m0) is not the record's Hs
     ax1.plot(est.omega[keep], est.density[keep], lw=1.0,
-             label=f"Welch of record (Hs = {est.hs:.3g} m, segment {est.segment_duration:.0f} s)")
+             label=f"Welch estimate of the record (Hann, {est.segment_duration:.0f} s segments): "
+                   f"4 sqrt(area) = {est.hs:.3g} m")
+    ax1.plot([], [], " ", label=f"record: Hs = 4 std = {4.0 * float(np.std(record)):.4g} m")
     hs_t, tp_t, _, spec = _target(target)
     if spec is not None:
         w = np.linspace(0.0, w_hi, 2000)
@@ -104,7 +109,9 @@ def plot_realisation(realisation, target_sea_state, duration, dt, path):
     ax1.set_ylabel("S(omega), m^2 s/rad")
     ax1.set_xlim(0.0, w_hi)
     ax1.legend(loc="upper right")
-    ax1.set_title(f"{realisation.n_components} components, seed {realisation.seed}, "
+    per = realisation.settings.get("n_components_per_system")
+    systems = f" ({per} per wave system)" if per and per != realisation.n_components else ""
+    ax1.set_title(f"{realisation.n_components} components{systems}, seed {realisation.seed}, "
                   f"realisation {realisation.realisation}, grid {realisation.grid}, "
                   f"repeat period {realisation.repeat_period:.4g} s")
     ax2.plot(t, z, lw=0.6)

@@ -47,12 +47,20 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _print_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings in the command line: the message only, not the Python source line."""
+    print(f"seasim: warning: {message}", file=file if file is not None else sys.stderr, flush=True)
+
+
 def main(argv: list[str] | None = None) -> int:
+    import warnings
+
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 1
+    previous, warnings.showwarning = warnings.showwarning, _print_warning
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
@@ -63,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
         # already say what was received and how to fix it: print them plainly.
         print(f"seasim {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    finally:
+        warnings.showwarning = previous
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -9,6 +9,7 @@ it; the ship's heading relative to the waves is ``[run] heading_deg``
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import spectra
@@ -53,8 +54,13 @@ def sea_state_of(sea: SeaSpec) -> spectra.SeaState | spectra.RegularWave | None:
     return spectra.SeaState(systems=systems, depth=sea.depth)
 
 
-def realisation_of(scenario: Scenario) -> spectra.WaveRealisation | None:
-    """The scenario's seeded wave realisation (None in calm water)."""
+def realisation_of(scenario: Scenario, *, duration: float | None = None) -> spectra.WaveRealisation | None:
+    """The scenario's seeded wave realisation (None in calm water).
+
+    duration [s]: the record the realisation is for (default ``[run] duration_s``); a
+    frequency grid that repeats within it is warned about in the scenario's own terms
+    (the ``[sea] components`` key, the effective duration).
+    """
     sea = scenario.sea
     state = sea_state_of(sea)
     if state is None:
@@ -62,6 +68,21 @@ def realisation_of(scenario: Scenario) -> spectra.WaveRealisation | None:
     if isinstance(state, spectra.RegularWave):
         return state.realisation(ramp_duration=sea.ramp_duration)
     n_dir = sea.directions if any(s.spreading != "none" for s in sea.systems) else None
+    duration = scenario.run.duration if duration is None else float(duration)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", spectra.SpectrumWarning)
+        wave = _realise(state, sea, n_dir, duration)
+    for w in caught:
+        text = str(w.message)
+        if issubclass(w.category, spectra.SpectrumWarning):
+            text = text.replace("raise n_components to at least", "raise [sea] components (per wave system) to "
+                                "at least")
+            text = f"{scenario.source}: [sea] components = {sea.components}: {text}"
+        warnings.warn(text, w.category, stacklevel=2)
+    return wave
+
+
+def _realise(state, sea: SeaSpec, n_dir, duration: float):
     return spectra.realise(
         state,
         n_components=sea.components,
@@ -71,7 +92,7 @@ def realisation_of(scenario: Scenario) -> spectra.WaveRealisation | None:
         rayleigh_amplitudes=sea.rayleigh_amplitudes,
         grid=sea.frequency_grid,
         ramp_duration=sea.ramp_duration,
-        duration=scenario.run.duration,
+        duration=duration,
     )
 
 
@@ -110,7 +131,8 @@ def simulation_of(scenario: Scenario, ship=None, *, duration: float | None = Non
             path = Path(table["database"])
             table["database"] = str(path if path.is_absolute() else Path(scenario.ship.base_dir) / path)
     pressure_model = settings.get("hydrostatics_froude_krylov", {}).get("pressure_model", "wheeler_stretching")
-    return build_simulation(ship, None if calm else realisation_of(scenario), forces=run.forces,
+    effective = run.duration if duration is None else duration
+    return build_simulation(ship, None if calm else realisation_of(scenario, duration=effective), forces=run.forces,
                             force_settings=settings, dofs=run.dofs, speed=run.speed, heading=run.heading, dt=run.dt,
                             duration=run.duration if duration is None else duration,
                             initial_roll=run.initial_roll if initial_roll is None else initial_roll, record_every=run.record_every,

@@ -101,8 +101,9 @@ SEA = {
     "kind": Field(str, "irregular (spectra), regular (one wave) or calm", default="irregular", choices=SEA_KINDS),
     "seed": Field(int, "seed of the random phases (numpy SeedSequence)", default=0, minimum=0),
     "realisation": Field(int, "realisation index within the seed", default=0, minimum=0),
-    "components": Field(int, "number of frequency components per direction", default=200, minimum=1,
-                        maximum=20000),
+    "components": Field(int, "number of wave components of each [[sea.system]] (a short-crested system "
+                        "spreads them over its directions; seasim waves reports the total of all systems)",
+                        default=200, minimum=1, maximum=20000),
     "directions": Field(int, "directions per short-crested system (ignored for long-crested ones)", default=18, minimum=1, maximum=360),
     "rayleigh_amplitudes": Field(bool, "draw Rayleigh-distributed amplitudes instead of deterministic ones",
                                  default=False),
