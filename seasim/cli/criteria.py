@@ -66,7 +66,8 @@ def register(subparsers) -> None:
     p.add_argument("--acceptance-deg", type=float, default=25.0,
                    help="with SCENARIO: acceptance roll angle of the severity criterion, deg (default 25)")
     p.add_argument("--json", action="store_true", help="print the full result as JSON instead of the text report")
-    p.add_argument("--plot", metavar="DIR", help="write the Ince-Strutt diagram DIR/ince_strutt.png")
+    p.add_argument("--plot", metavar="DIR", help="write the Ince-Strutt diagram: DIR/ince_strutt.png (quick mode) or "
+                   "DIR/ince_strutt_<hull>.png (with a SCENARIO)")
     g = p.add_argument_group("quick mode (no hull)")
     g.add_argument("--gm-calm", type=float, help="GM in calm water GM_0, m")
     g.add_argument("--gm-min", type=float, help="smallest GM on the wave lambda = L (crest amidships), m")
@@ -110,12 +111,12 @@ def run(args: argparse.Namespace) -> int:
     )
     plot_path = None
     if args.plot:
-        from seasim.criteria.ince_strutt import plot_ince_strutt
+        from seasim.criteria.ince_strutt import check_points, plot_ince_strutt
         out_dir = Path(args.plot)
         out_dir.mkdir(parents=True, exist_ok=True)
         plot_path = out_dir / "ince_strutt.png"
-        points = [(c.mathieu.p, c.mathieu.q, c.label.split(":")[0]) for c in verdict.checks]
-        fig = plot_ince_strutt(points, path=plot_path)
+        fig = plot_ince_strutt(check_points(verdict.checks), path=plot_path,
+                               verdict=_verdict_line(verdict))
         import matplotlib.pyplot as plt
         plt.close(fig)
     if args.json:
@@ -128,6 +129,12 @@ def run(args: argparse.Namespace) -> int:
         if plot_path is not None:
             print(f"Ince-Strutt diagram: {plot_path}")
     return 0
+
+
+def _verdict_line(verdict) -> str:
+    """The ABS verdict in one line, for the diagram's title."""
+    return ("ABS: SUSCEPTIBLE to parametric roll" if verdict.susceptible else "ABS: not susceptible") + \
+        f" (damping threshold: {verdict.threshold_method})"
 
 
 def run_hull_based(args: argparse.Namespace) -> int:
@@ -183,14 +190,13 @@ def run_hull_based(args: argparse.Namespace) -> int:
                                  freeboard=args.freeboard)
     plot_path = None
     if args.plot:
-        from seasim.criteria.ince_strutt import plot_ince_strutt
+        from seasim.criteria.ince_strutt import check_points, plot_ince_strutt
         import matplotlib.pyplot as plt
         out_dir = Path(args.plot)
         out_dir.mkdir(parents=True, exist_ok=True)
         plot_path = out_dir / f"ince_strutt_{ship.hull.name}.png"
-        points = [(c.mathieu.p, c.mathieu.q, f"{ship.hull.name} {c.label.split(':')[0]}")
-                  for c in result.abs_verdict.checks]
-        plt.close(plot_ince_strutt(points, path=plot_path))
+        plt.close(plot_ince_strutt(check_points(result.abs_verdict.checks, f"{ship.hull.name} "), path=plot_path,
+                                   verdict=f"{ship.hull.name}: {_verdict_line(result.abs_verdict)}"))
     if args.json:
         d = result.to_dict()
         d["scenario"] = str(args.scenario)

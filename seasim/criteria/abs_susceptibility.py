@@ -141,7 +141,8 @@ def check_abs_susceptibility(*, gm_calm: float, ship_length: float, service_spee
         else:
             lo2, hi2 = lo1, hi1
             gm_src2 = ("ASSUMED equal to the first check's GM_min/GM_max (no hull, no gm_range): "
-                       "give gm_min_second/gm_max_second or gm_range for this wave length")
+                       "give GM_min/GM_max on this wave (seasim criteria --gm-min-second/--gm-max-second; "
+                       "library: gm_min_second/gm_max_second or gm_range)")
         m2 = mathieu_parameters(gm_min=lo2, gm_max=hi2, wave_length=lam2, speed=choice.service_speed,
                                 heading=math.pi, **common)
         second = evaluate_check(m2, label="second check: resonant wave length at service speed (eqs 39-42)",

@@ -159,18 +159,19 @@ class StabilityReport:
 
         def fmt_area(a):
             return "-" if not math.isfinite(a) else f"{a:.4f}"
-        lines += ["", f"{'GZ curve':<26}{'vanish deg':>11}{'loll deg':>9}{'A30 m rad':>11}{'A40 m rad':>11}"
-                  f"{'A_vanish':>10}{'GZ_max m':>9}"]
         rows = [("calm water", self.calm_gz), ("average over the wave", self.average_gz)]
         i_min = int(np.argmin(self.gm["mesh"])) if "mesh" in self.gm else 0
         i_max = int(np.argmax(self.gm["mesh"])) if "mesh" in self.gm else 0
         rows += [(f"crest x_c = {self.crest_positions[i_min]:.1f} m (GM min)", self.gz_waves[i_min]),
                  (f"crest x_c = {self.crest_positions[i_max]:.1f} m (GM max)", self.gz_waves[i_max])]
+        w = max(len("GZ curve"), *(len(name) for name, _ in rows)) + 1   # every row lines up under its header
+        lines += ["", f"{'GZ curve':<{w}}{'vanish deg':>11}{'loll deg':>10}{'A30 m rad':>11}{'A40 m rad':>11}"
+                  f"{'A_vanish':>10}{'GZ_max m':>10}"]
         for name, gz in rows:
             m = self.curve_measures(gz)
-            lines.append(f"{name:<26}{fmt_angle(m['vanishing']):>11}{math.degrees(m['loll']):>9.1f}"
+            lines.append(f"{name:<{w}}{fmt_angle(m['vanishing']):>11}{math.degrees(m['loll']):>10.1f}"
                          f"{fmt_area(m['area_to_30']):>11}{fmt_area(m['area_to_40']):>11}"
-                         f"{fmt_area(m['area_to_vanishing']):>10}{float(np.max(gz)):>9.3f}")
+                         f"{fmt_area(m['area_to_vanishing']):>10}{float(np.max(gz)):>10.3f}")
         return "\n".join(lines)
 
 
