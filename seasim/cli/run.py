@@ -33,27 +33,9 @@ def register(subparsers) -> None:
 
 
 def _plot(ds, directory: Path, name: str) -> list[Path]:
-    import matplotlib
+    from seasim.results.plots import plot_motions
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    directory.mkdir(parents=True, exist_ok=True)
-    t = ds["time"].values
-    fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-    axes[0].plot(t, ds["position"].sel(axis="z").values)
-    axes[0].set_ylabel("heave z_G [m]")
-    axes[1].plot(t, [math.degrees(v) for v in ds["attitude"].sel(rotation="roll").values])
-    axes[1].set_ylabel("roll [deg]")
-    axes[2].plot(t, [math.degrees(v) for v in ds["attitude"].sel(rotation="pitch").values])
-    axes[2].set_ylabel("pitch [deg]")
-    axes[2].set_xlabel("time [s]")
-    fig.suptitle(name)
-    fig.tight_layout()
-    path = directory / f"{name}_motions.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [plot_motions(ds, Path(directory) / f"{name}_motions.png", title=name)]
 
 
 def run_command(args: argparse.Namespace) -> int:
