@@ -115,3 +115,24 @@ def test_run_motions_heave_is_about_the_equilibrium(tmp_path):
     np.testing.assert_allclose(m["heave"], 0.4 * np.sin(t), atol=1e-12)
     assert m["roll_deg"].max() == pytest.approx(25.0, rel=1e-3)
     assert plot_motions(ds, tmp_path / "m.png").stat().st_size > 10_000
+
+
+def test_s175_source_note_states_the_mesh_km_and_gm_it_gives():
+    """The S-175 'ittc' note says why GM is 1.017 m and not the quoted 0.98 m: the numbers it
+    states are the mesh's own (KM at T = 9.5 m per resolution, GM on the 3k mesh)."""
+    import re
+
+    from hulls.library import load_hull
+    from hulls.particulars import particulars
+
+    source = load_hull("s175", "3k").loading["ittc"].source
+    stated = {r: float(v) for r, v in re.findall(r"(\d+k) (\d+\.\d+)", source)}
+    assert set(stated) == {"1k", "3k", "10k"}
+    for res, km in stated.items():
+        mesh_km = particulars(load_hull("s175", res).mesh, draft=9.5, lpp=175.0, z_keel=0.0).km_t
+        assert mesh_km == pytest.approx(km, abs=5e-4), res
+    lc = load_hull("s175", "3k").loading["ittc"]
+    assert lc.kg == 9.52 and lc.gm_published == 0.98
+    gm = stated["3k"] - lc.kg
+    assert f"GM = {gm:.3f} m on the 3k mesh" in source
+    assert f"set kg_m = {stated['3k'] - 0.98:.3f}" in source
