@@ -150,3 +150,20 @@ def test_default_model_runs_with_the_shipped_added_mass(tmp_path):
     res = run_simulation(sim)
     assert res.event == "completed" and res.time[-1] == pytest.approx(3.0)
     assert math.isfinite(float(np.abs(res.states).max()))
+
+
+def test_ensemble_prepares_each_library_database_once(tmp_path, monkeypatch):
+    """Before the workers start: one plan per distinct database, computed only if missing
+    (here: found shipped, so nothing is computed or said)."""
+    from seasim.scenario import hydro_database
+
+    computed, said = [], []
+    monkeypatch.setattr(hydro_database, "library_database", lambda ship, **kw: computed.append(ship))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        a = load_scenario(write(tmp_path, KCS))
+        b = load_scenario(write(tmp_path, KCS.replace("speed_kn = 5.0", "speed_kn = 12.0")))
+        none = load_scenario(write(tmp_path, KCS.replace(
+            'initial_roll_deg = 1.0', 'initial_roll_deg = 1.0\nforces = ["hydrostatics_froude_krylov", "gravity"]')))
+    plans = hydro_database.ensure_library_databases([a, b, none], say=said.append)
+    assert len(plans) == 1 and not plans[0].must_compute and computed == [] and said == []
