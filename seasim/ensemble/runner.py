@@ -102,12 +102,15 @@ def run_ensemble(scenario, *, n_realisations: int, output, conditions=None, work
     conds = check_conditions(conditions)
     # a condition that does not parse is the user's error: say so now, not once per realisation
     from seasim.ensemble.conditions import realisation_scenario
-    for c, cond in enumerate(conds):
-        realisation_scenario(scenario.raw, cond, 0, source=f"{scenario.source} (condition {c}: {cond})",
-                             base_dir=str(scenario.ship.base_dir), duration=duration)
+    checked = [realisation_scenario(scenario.raw, cond, 0, source=f"{scenario.source} (condition {c}: {cond})",
+                                    base_dir=str(scenario.ship.base_dir), duration=duration)
+               for c, cond in enumerate(conds)]
     output = check_output_path(output)
     backend = DaskScheduler(scheduler) if scheduler is not None else None  # connect before any file is made
     try:
+        # the ship's own hydrodynamic database: computed here once (if it must be), not in every worker
+        from seasim.scenario.hydro_database import ensure_library_databases
+        ensure_library_databases(checked, progress=bool(progress))
         with EnsembleLock(output):
             return _run(scenario, conds, n_realisations, output, backend, workers, scheduler, resume, progress,
                         duration, on_written)
