@@ -11,6 +11,11 @@ trapezoidal on the dt grid plus the half segment of the mid-stages: the memory t
 second order in dt (the rest of the RK4 step stays fourth order); K is resampled
 linearly at dt/2.  The state-space model (``radiation_state_space``) avoids both costs.
 
+Forward speed (``speed_terms = "salvesen_tuck_faltinsen"``, default; derivation in
+``seasim.radiation.forward_speed``): the pitch and yaw rows get + U L^T [A_inf nu_r +
+H * nu_r] with H(t) = int_0^t K (cumulative trapezoid of the K samples), convolved with
+the same quadrature as K (the kernel convolved is K - U L^T H); "none" drops them.
+
 Settings (library arrays, SI, body axes about G): ``added_mass_infinite`` (6, 6),
 ``kernel`` K(t) samples (n_t, 6, 6) at t = k ``kernel_dt`` [s] from 0 to T_K; or
 ``database``: a seasim radiation database (HDF5 path or Dataset) computed about G.
@@ -24,13 +29,14 @@ import numpy as np
 from numba import njit
 
 from seasim.forces.base import ForceContext, ForceModel, ForceSettingError, database_settings
+from seasim.radiation.forward_speed import speed_matrix, speed_terms_setting
 
 WHERE = "[forces.radiation_convolution] "
 
 
 @njit(cache=True)
 def kernel(t, state, params, out6, dstate):
-    k_half, history, dt, speed, n_memory, active = params
+    k_half, history, dt, speed, n_memory, active, speed_inertia = params
     n_hist = history.shape[0]
     s = t / dt
     n = int(math.floor(s + 1e-7))
@@ -39,6 +45,11 @@ def kernel(t, state, params, out6, dstate):
     for j in range(6):
         current[j] = state[6 + j]
     current[0] -= speed
+    for i in range(6):
+        acc = 0.0
+        for j in range(6):
+            acc += speed_inertia[i, j] * current[j]
+        out6[i] += acc
     if not half:
         for j in range(6):
             history[n % n_hist, j] = current[j]
@@ -69,6 +80,7 @@ def kernel(t, state, params, out6, dstate):
 
 def build(context: ForceContext, settings: dict, state_offset: int) -> ForceModel:
     settings = database_settings(context, settings, WHERE)
+    speed_terms = speed_terms_setting(settings, WHERE)
     settings = {k: v for k, v in settings.items() if k in ('added_mass_infinite', 'kernel', 'kernel_dt')}
     a_inf = np.asarray(settings.get("added_mass_infinite", np.zeros((6, 6))), dtype=float)
     if a_inf.shape != (6, 6) or not np.all(np.isfinite(a_inf)):
@@ -86,6 +98,12 @@ def build(context: ForceContext, settings: dict, state_offset: int) -> ForceMode
     if not dt > 0:
         raise ForceSettingError(f"{WHERE}the time step is unknown; build through seasim.simulator.build_simulation")
     t_k = (K.shape[0] - 1) * dtk
+    U = float(context.speed) if speed_terms != "none" else 0.0
+    LT = speed_matrix().T
+    if U != 0.0:
+        # cumulative trapezoid: H(t_k) = int_0^t_k K
+        H = np.concatenate([np.zeros((1, 6, 6)), np.cumsum(0.5 * dtk * (K[1:] + K[:-1]), axis=0)])
+        K = K - U * np.einsum("ki,tij->tkj", LT, H)
     t_half = np.arange(0.0, t_k + 1e-9, 0.5 * dt)
     k_half = np.empty((t_half.size, 6, 6))
     for i in range(6):
@@ -94,7 +112,8 @@ def build(context: ForceContext, settings: dict, state_offset: int) -> ForceMode
     n_memory = int(math.floor(t_k / dt))
     active = np.ascontiguousarray(np.argwhere(np.any(K != 0.0, axis=0)), dtype=np.int64)
     params = (np.ascontiguousarray(k_half), np.zeros((n_memory + 2, 6)), float(dt), float(context.speed),
-              np.int64(n_memory), active)
+              np.int64(n_memory), active, np.ascontiguousarray(U * (LT @ a_inf)))
     return ForceModel(name="radiation_convolution", kernel=kernel, params=params, added_mass=a_inf,
                       settings={"memory_s": t_k, "n_memory_steps": n_memory, "active_pairs": active.tolist(),
-                                "speed_m_s": float(context.speed), "added_mass_infinite": a_inf.tolist()})
+                                "speed_m_s": float(context.speed), "speed_terms": speed_terms,
+                                "added_mass_infinite": a_inf.tolist()})

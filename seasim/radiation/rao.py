@@ -10,23 +10,26 @@ earth heave of G (up) and pitch (bow down).
    (``seasim.simulator``), term by term, so that a simulation in small waves can be
    checked against it like for like:
 
-       [-omega_e^2 M + Z(omega_e) T + C] xi = X_FK(omega_0, b) + X_D(omega_e, b)
+       [-omega_e^2 M - i omega_e Z_U(omega_e) + C] xi = X_FK(omega_0, b) + X_D(omega_e, b)
 
    - M = diag(m, I_55) and C the hydrostatic restoring (2 x 2, given by the caller: the
      simulator's nonlinear hull force linearised about its equilibrium);
-   - Z(omega) = B(omega) - i omega A(omega): the **zero-speed** radiation coefficients at
-     the encounter frequency, acting on the **body-axis** perturbation velocities, as the
-     simulator's memory (state space or convolution) does. At speed U the body-axis heave
-     velocity is w = z' + U theta (the body x axis pitches with the hull), so
-     nu = T xi with T = [[-i omega_e, U], [0, -i omega_e]]. This is the only speed term in
-     the radiation (it is where the simulator's kinematics put U; it reproduces the
-     Salvesen-Tuck-Faltinsen U terms of the heave row, A_35 - U B_33/omega^2 and
-     B_35 + U A_33, and none of the others);
+   - Z_U (:func:`model_impedance`): the radiation of the time-domain model at speed,
+     zero-speed Z = B - i omega A at the encounter frequency acting on the body-axis
+     perturbation velocities dnu = xi' + U L xi (w = z' + U theta), plus the pitch and yaw
+     rows' speed terms U L^T Z (integral of dnu) (``speed_terms = "salvesen_tuck_faltinsen"``,
+     see ``seasim.radiation.forward_speed``: together Salvesen-Tuck-Faltinsen's A(U), B(U)
+     exactly); with ``speed_terms = "none"`` only the kinematic part (the heave row's
+     A_35 - U B_33/omega^2, B_35 + U A_33, and an unphysical U A_53 in B_55);
    - X_FK: the linear Froude-Krylov force of the incident wave at its own frequency
      omega_0 (the pressure field of the wave does not depend on the observer; the moving
      hull meets it at omega_e) - the simulator integrates this pressure nonlinearly;
    - X_D: the zero-speed diffraction force looked up at omega_e (the simulator's
      encounter-frequency mapping; it belongs to a wave of wavenumber omega_e^2/g, not k_0).
+
+   :func:`linearised_radiation` linearises a built radiation force model (its compiled
+   kernel, by its exact Jacobian: the model is linear) into the same A(U), B(U), so the
+   frequency-domain equation is checked against the code that runs.
 
 2. :func:`capytaine_forward_speed_rao`: Capytaine's own forward-speed solution (3.0:
    ``forward_speed`` on the problems): zero-speed Green function at omega_e, radiation
@@ -37,9 +40,9 @@ earth heave of G (up) and pitch (bow down).
        [-omega_e^2 (M + A_U) - i omega_e B_U + C] xi = X_FK(omega_0, b) + X_D,U
 
 What the time-domain model leaves out at forward speed, which (2) contains: the
-speed-dependent radiation coefficients (A_U, B_U: the m-terms and the U d phi/dx
-pressure; the pitch row's U terms and the U^2 terms of A_55, B_55; A_35 != A_53), and the
-diffraction of the true incident wave at speed. Neither model has the steady wave system
+interaction of the radiated waves with the uniform stream beyond STF's terms (Capytaine's
+m-terms and U d phi/dx pressure on the 3-D body, end terms), and the diffraction of the
+true incident wave at speed. Neither model has the steady wave system
 of the hull or the interaction of the steady flow with the unsteady one beyond the
 uniform-stream approximation.
 """
@@ -50,7 +53,8 @@ import math
 
 import numpy as np
 
-__all__ = ["encounter_frequency", "time_domain_model_rao", "capytaine_forward_speed_rao", "HEAVE_PITCH"]
+__all__ = ["encounter_frequency", "time_domain_model_rao", "capytaine_forward_speed_rao", "HEAVE_PITCH",
+           "model_impedance", "linearised_radiation"]
 
 HEAVE_PITCH = (2, 4)
 
@@ -65,6 +69,63 @@ def encounter_frequency(omega0: float, speed: float, heading: float, g: float = 
         raise RAOInputError(f"omega0: got {omega0!r}; expected a wave frequency > 0 rad/s.")
     k0 = omega0 * omega0 / g
     return abs(omega0 - k0 * speed * math.cos(heading))
+
+
+def model_impedance(A, B, omega, speed, speed_terms: str = "salvesen_tuck_faltinsen"):
+    """(A_eff, B_eff) (6 x 6): the radiation force of the time-domain model, -Z dnu
+    [+ U L^T Z int(dnu)] with dnu = xi' + U L xi, written as -A_eff xi'' - B_eff xi' at
+    frequency omega, from zero-speed A, B (6 x 6) at omega."""
+    from seasim.radiation.forward_speed import SPEED_TERMS, speed_matrix
+
+    if speed_terms not in SPEED_TERMS:
+        raise RAOInputError(f"speed_terms: got {speed_terms!r}; expected one of {list(SPEED_TERMS)}.")
+    L = speed_matrix()
+    U = float(speed)
+    s = -1j * float(omega)
+    Z = np.asarray(B, float) - 1j * omega * np.asarray(A, float)
+    T = s * np.eye(6) + U * L          # dnu = T xi
+    F = Z @ T                          # force = -F xi
+    if speed_terms != "none":
+        F = F - U * L.T @ Z @ (T / s)
+    Zeff = F / s                       # force = -Zeff xi' = -(B_eff - i omega A_eff) xi'
+    return -Zeff.imag / omega, Zeff.real
+
+
+def linearised_radiation(model, omega, speed):
+    """(A_eff, B_eff) (6 x 6) of a built linear radiation force model (``radiation_state_space``)
+    at frequency omega: the exact Jacobian of its compiled kernel in the body velocities and its
+    own states, the body-axis kinematics dnu = xi' + U L xi, and its A_inf on the left-hand side."""
+    from seasim.radiation.forward_speed import speed_matrix
+
+    n_x = int(model.n_extra_states)
+    n = 12 + n_x
+    base = np.zeros(n)
+    base[6] = float(speed)
+
+    def evaluate(state):
+        out6 = np.zeros(6)
+        dstate = np.zeros(n)
+        model.kernel(0.0, state, model.params, out6, dstate)
+        return out6, dstate[12:]
+
+    f0, d0 = evaluate(base)
+    J_fv = np.zeros((6, 6)); J_xv = np.zeros((n_x, 6))
+    J_fx = np.zeros((6, n_x)); J_xx = np.zeros((n_x, n_x))
+    for j in range(6):
+        s = base.copy(); s[6 + j] += 1.0
+        f, d = evaluate(s)
+        J_fv[:, j] = f - f0; J_xv[:, j] = d - d0
+    for j in range(n_x):
+        s = base.copy(); s[12 + j] += 1.0
+        f, d = evaluate(s)
+        J_fx[:, j] = f - f0; J_xx[:, j] = d - d0
+    s_ = -1j * float(omega)
+    G = J_fv + J_fx @ np.linalg.solve(s_ * np.eye(n_x) - J_xx, J_xv) if n_x else J_fv.astype(complex)
+    a_inf = np.zeros((6, 6)) if model.added_mass is None else np.asarray(model.added_mass)
+    G = G - s_ * a_inf                 # force = G dnu, with -A_inf dnu'
+    T = s_ * np.eye(6) + float(speed) * speed_matrix()
+    Zeff = -(G @ T) / s_
+    return -Zeff.imag / omega, Zeff.real
 
 
 def _interp(w, grid, values):
@@ -82,7 +143,8 @@ def _check_2x2(name, a):
 
 
 def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 0.0, heading: float = math.pi,
-                          g: float = 9.80665, coefficients=None) -> np.ndarray:
+                          g: float = 9.80665, coefficients=None,
+                          speed_terms: str = "salvesen_tuck_faltinsen") -> np.ndarray:
     """(heave, pitch) complex RAO (m/m, rad/m) of the time-domain model's linearisation (model 1).
 
     ds: a radiation database (``seasim.radiation.database``) about G. mass: diag(m, I_55)
@@ -91,6 +153,7 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     coefficients: optional callable omega -> (A, B) (6 x 6 each) replacing the database's
     A(omega), B(omega), e.g. the frequency response of the memory model the simulation
     actually uses (state-space fit or K(t)), to separate the fit error from the rest.
+    speed_terms: as the radiation force models' setting ("salvesen_tuck_faltinsen" or "none").
     """
     M = _check_2x2("mass", mass)
     C = _check_2x2("restoring", restoring)
@@ -101,18 +164,17 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
             raise RAOInputError(f"{name}: {w:.4g} rad/s is outside the database's {om[0]:.4g}..{om[-1]:.4g} rad/s.")
     idx = list(HEAVE_PITCH)
     if coefficients is None:
-        A = np.array([[_interp(we, om, ds["added_mass"].values[:, i, j]) for j in idx] for i in idx])
-        B = np.array([[_interp(we, om, ds["radiation_damping"].values[:, i, j]) for j in idx] for i in idx])
+        A6 = np.array([[_interp(we, om, ds["added_mass"].values[:, i, j]) for j in range(6)] for i in range(6)])
+        B6 = np.array([[_interp(we, om, ds["radiation_damping"].values[:, i, j]) for j in range(6)] for i in range(6)])
     else:
         A6, B6 = coefficients(we)
-        A, B = np.asarray(A6)[np.ix_(idx, idx)], np.asarray(B6)[np.ix_(idx, idx)]
+    A_U, B_U = model_impedance(A6, B6, we, speed, speed_terms)
+    A, B = A_U[np.ix_(idx, idx)], B_U[np.ix_(idx, idx)]
     h = int(np.argmin(np.abs(np.mod(ds["heading"].values - heading + math.pi, 2 * math.pi) - math.pi)))
     X_fk = ds["froude_krylov_check_only"].values[:, h, :]
     X_d = ds["diffraction_force"].values[:, h, :]
     X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(we, om, X_d[:, i]) for i in idx])
-    Z = B - 1j * we * A
-    T = np.array([[-1j * we, speed], [0.0, -1j * we]])
-    return np.linalg.solve(-we * we * M + Z @ T + C, X)
+    return np.linalg.solve(-we * we * (M + A) - 1j * we * B + C, X)
 
 
 def capytaine_forward_speed_rao(body, mass, restoring, omega0: float, *, speed: float, heading: float = math.pi,

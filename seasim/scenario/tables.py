@@ -156,10 +156,16 @@ FORCE_TABLES = {
     "radiation_state_space": {
         "database": Field(str, "radiation database (HDF5, seasim bem) computed about the ship's G, relative to the "
                           "scenario", required=True, example='"kcs-3k.h5"'),
+        "speed_terms": Field(str, "forward-speed radiation terms of the pitch and yaw rows (Salvesen-Tuck-Faltinsen "
+                             "from the zero-speed memory), or none", default="salvesen_tuck_faltinsen",
+                             choices=("salvesen_tuck_faltinsen", "none")),
     },
     "radiation_convolution": {
         "database": Field(str, "radiation database (HDF5, seasim bem) computed about the ship's G, relative to the "
                           "scenario", required=True, example='"kcs-3k.h5"'),
+        "speed_terms": Field(str, "forward-speed radiation terms of the pitch and yaw rows (Salvesen-Tuck-Faltinsen "
+                             "from the zero-speed memory), or none", default="salvesen_tuck_faltinsen",
+                             choices=("salvesen_tuck_faltinsen", "none")),
     },
     "diffraction": {
         "database": Field(str, "hydrodynamic database (HDF5, seasim bem) computed about the ship's G, relative to "
