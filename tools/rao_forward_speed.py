@@ -1,13 +1,18 @@
-"""KCS 3k heave and pitch in regular head waves at Fn = 0.1: the simulator against two
-frequency-domain models (seasim.radiation.rao), one table.
+"""Heave and pitch RAOs in regular head waves at forward speed, one table: the simulator
+(time domain), the frequency-domain linearisation of the same model, and Capytaine's own
+forward-speed solution, with their ratios.
 
-    python tools/rao_forward_speed.py [--froude 0.1] [--lam 1.0 1.3]
+    python tools/rao_forward_speed.py --hull s175 --database seasim/data/bem/s175-1k-kg955.h5 \
+        --kg 9.55 --froude 0 0.1 0.2 0.25 --lam 0.8 1.0 1.3 1.5 [--time-domain]
+    python tools/rao_forward_speed.py --hull kcs --resolution 1k --froude 0.1 0.2 --lam 1.0 1.3
 
-Columns, per wave length and memory model: time-domain amplitudes (1 m wave, 250 s, the last
-120 s fitted at omega_e); the ratio to the linearisation of the same model with the memory's
-own A, B ("own"); with Capytaine's zero-speed A, B at omega_e ("bem"); and Capytaine's own
-forward-speed solution ("cpt U", model 2 of seasim.radiation.rao: speed-dependent A, B and
-diffraction). The asserted check is the slow test test_rao_vs_capytaine.py.
+Columns per (Fn, lambda/L): omega_e; the frequency-domain model
+(seasim.radiation.rao.time_domain_model_rao) with the forward-speed radiation terms
+("FD stf", the default of the radiation force models) and without them ("FD none": zero-speed
+radiation on body-axis velocities only, the model before the speed terms); Capytaine's
+forward-speed RAO ("cpt U": speed-dependent A, B and diffraction, 3-D, on the same mesh);
+with --time-domain the simulator (state-space memory, 1 m wave, 300 s, the last 140 s fitted
+at omega_e) and its ratio to "FD stf". Heave in m/m, pitch in deg/m; "stf/cpt" is the ratio.
 """
 
 from __future__ import annotations
@@ -20,47 +25,145 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests" / "seasim" / "simulator"))
+
+G = 9.80665
 
 
-def main(argv=None) -> int:
+def build_ship(hull: str, resolution: str, loading: str, kg: float | None):
+    from seasim.scenario.model import ShipSpec
+    from seasim.ship import ship_from_spec
+
+    return ship_from_spec(ShipSpec(hull=hull, resolution=resolution, loading=loading, kg=kg))
+
+
+def restoring_matrix(sim):
+    """-d(load)/d(q), q = heave and pitch of G, central differences of the nonlinear hull force."""
+    import numpy as np
+
+    from seasim.kernels.froude_krylov import rotation_matrix_zyx
+    from seasim.kernels.hull_force import HydrostaticFroudeKrylov
+    from seasim.radiation.rao import HEAVE_PITCH
+
+    hull = HydrostaticFroudeKrylov(sim.context.vertices - sim.cg_body, sim.context.faces)
+    s0 = sim.initial_state[:6].copy()
+
+    def load(dq):
+        p = s0 + dq
+        r = hull.evaluate(p, 0.0, None, reference_point=p[:3])
+        R = np.empty((3, 3))
+        rotation_matrix_zyx(p[3], p[4], p[5], R)
+        return np.r_[R.T @ r.force, R.T @ r.moment]
+
+    C = np.zeros((2, 2))
+    for b, (j, h) in enumerate(zip(HEAVE_PITCH, (1e-3, 1e-5))):
+        e = np.zeros(6)
+        e[j] = h
+        C[:, b] = -((load(e) - load(-e)) / (2 * h))[list(HEAVE_PITCH)]
+    return C
+
+
+def heave_pitch_simulation(ship, ds, lam_ratio, speed, *, amplitude=0.5, duration=300.0, dt=0.1, run=True,
+                           speed_terms="salvesen_tuck_faltinsen", radiation="radiation_state_space"):
+    """(amplitudes (heave m, pitch rad) at omega_e or None, simulation, omega_0, omega_e)."""
+    import numpy as np
+
+    import spectra
+    from seasim.radiation.rao import HEAVE_PITCH, encounter_frequency
+    from seasim.simulator import build_simulation, run_simulation
+
+    wave = spectra.RegularWave(2 * amplitude, length=lam_ratio * ship.hydrostatics.lpp).realisation(ramp_duration=30.0)
+    sim = build_simulation(ship, wave, forces=("hydrostatics_froude_krylov", "gravity", radiation, "diffraction"),
+                           force_settings={radiation: {"database": ds, "speed_terms": speed_terms},
+                                           "diffraction": {"database": ds}},
+                           dofs=("heave", "pitch"), heading=math.pi, speed=speed, dt=dt, duration=duration)
+    w0 = float(sim.context.waves.omega[0])
+    we = encounter_frequency(w0, speed, math.pi, float(sim.context.waves.g))
+    if not run:
+        return None, sim, w0, we
+    res = run_simulation(sim)
+    steady = res.time > duration - 140.0
+    t = res.time[steady]
+    basis = np.column_stack([np.cos(we * t), np.sin(we * t), np.ones_like(t)])
+    amp = []
+    for i in HEAVE_PITCH:
+        c, *_ = np.linalg.lstsq(basis, res.states[steady, i], rcond=None)
+        amp.append(math.hypot(c[0], c[1]))
+    return np.array(amp), sim, w0, we
+
+
+def rao_rows(hull, resolution, loading, kg, database, froudes, lams, *, time_domain=False, capytaine=True):
+    """One dict per (Fn, lambda/L) with the RAO magnitudes of each model (m/m, rad/m)."""
     import numpy as np
 
     from hulls.library import load_hull
     from seasim.radiation.bem import MeanPose, capytaine_body
     from seasim.radiation.database import read_database
     from seasim.radiation.rao import capytaine_forward_speed_rao, time_domain_model_rao
-    from test_rao_vs_capytaine import (DATABASE, mass_matrix, memory_coefficients, restoring_matrix,
-                                       simulate_heave_pitch)
 
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--froude", type=float, default=0.1)
-    p.add_argument("--lam", type=float, nargs="+", default=[0.8, 1.0, 1.3])
-    args = p.parse_args(argv)
-    ds = read_database(DATABASE)
-    speed = args.froude * math.sqrt(9.80665 * 230.0)
-    hull = load_hull("kcs", "3k")
-    pose = MeanPose(heave=float(ds.attrs["pose_heave_m"]), pitch=float(ds.attrs["pose_pitch_rad"]))
-    body, _, _ = capytaine_body(hull.mesh, pose, np.asarray(ds.attrs["cog_body_m"], float))
-    a = 0.5
-    print(f"KCS 3k, Fn {args.froude} (U = {speed:.3f} m/s), head seas, wave amplitude {a} m")
-    print("lambda/L  omega_0  omega_e  memory        heave m/m  pitch deg/m | TD/own h, p | TD/bem h, p | TD/cpt U h, p")
-    for lam in args.lam:
-        xi_cpt = None
-        for radiation in ("radiation_state_space", "radiation_convolution"):
+    ds = read_database(database)
+    ship = build_ship(hull, resolution, loading, kg)
+    lpp = ship.hydrostatics.lpp
+    body = None
+    if capytaine:
+        pose = MeanPose(heave=float(ds.attrs["pose_heave_m"]), pitch=float(ds.attrs["pose_pitch_rad"]))
+        body, _, _ = capytaine_body(load_hull(hull, resolution).mesh, pose, np.asarray(ds.attrs["cog_body_m"], float))
+    rows = []
+    for fn in froudes:
+        speed = fn * math.sqrt(G * lpp)
+        for lam in lams:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                sim_amp, sim, w0, we = simulate_heave_pitch(ds, lam, radiation, speed, a)
-            M, C = mass_matrix(sim), restoring_matrix(sim)
-            own = np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, coefficients=memory_coefficients(ds, radiation)))
-            bem = np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed))
-            if xi_cpt is None:
-                xi_cpt = np.abs(capytaine_forward_speed_rao(body, M, C, w0, speed=speed, rho=float(ds.attrs["rho_kg_m3"]),
-                                                            g=float(ds.attrs["g_m_s2"]))[0])
-            r = sim_amp / a
-            print(f"{lam:8.2f}  {w0:7.4f}  {we:7.4f}  {radiation[10:]:12s}  {r[0]:9.4f}  {math.degrees(r[1]):11.4f} | "
-                  f"{r[0] / own[0]:.3f} {r[1] / own[1]:.3f} | {r[0] / bem[0]:.3f} {r[1] / bem[1]:.3f} | "
-                  f"{r[0] / xi_cpt[0]:.3f} {r[1] / xi_cpt[1]:.3f}")
+                amp, sim, w0, we = heave_pitch_simulation(ship, ds, lam, speed, run=time_domain)
+            M = np.diag([sim.mass, sim.inertia[1, 1]])
+            C = restoring_matrix(sim)
+            row = {"fn": fn, "speed": speed, "lam": lam, "omega0": w0, "omega_e": we,
+                   "stf": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed)),
+                   "none": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, speed_terms="none"))}
+            if capytaine:
+                row["cpt"] = np.abs(capytaine_forward_speed_rao(body, M, C, w0, speed=speed,
+                                                                rho=float(ds.attrs["rho_kg_m3"]),
+                                                                g=float(ds.attrs["g_m_s2"]))[0])
+            if time_domain:
+                row["td"] = amp / 0.5
+            rows.append(row)
+    return rows
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--hull", default="kcs")
+    p.add_argument("--resolution", default="1k")
+    p.add_argument("--loading", default="")
+    p.add_argument("--kg", type=float, default=None, help="KG override, m")
+    p.add_argument("--database", default=None, help="radiation database (default: seasim/data/bem/<hull>-3k.h5)")
+    p.add_argument("--froude", type=float, nargs="+", default=[0.0, 0.1, 0.2, 0.25])
+    p.add_argument("--lam", type=float, nargs="+", default=[0.8, 1.0, 1.3, 1.5])
+    p.add_argument("--time-domain", action="store_true", help="also run the simulator (minutes per row)")
+    p.add_argument("--no-capytaine", action="store_true")
+    args = p.parse_args(argv)
+    database = args.database or str(ROOT / "seasim" / "data" / "bem" / f"{args.hull}-3k.h5")
+    rows = rao_rows(args.hull, args.resolution, args.loading, args.kg, database, args.froude, args.lam,
+                    time_domain=args.time_domain, capytaine=not args.no_capytaine)
+    print(f"{args.hull} {args.resolution} mesh, database {Path(database).name}, head seas; heave m/m, pitch deg/m")
+    head = "| Fn | lambda/L | omega_e | FD stf h, p | FD none h, p | cpt U h, p | stf/cpt h, p | none/cpt h, p |"
+    if args.time_domain:
+        head += " TD h, p | TD/stf h, p |"
+    print(head)
+    print("|" + "---|" * (head.count("|") - 1))
+    for r in rows:
+        s, n = r["stf"], r["none"]
+        c = r.get("cpt")
+        line = (f"| {r['fn']:.2f} | {r['lam']:.1f} | {r['omega_e']:.3f} | {s[0]:.3f}, {math.degrees(s[1]):.3f} | "
+                f"{n[0]:.3f}, {math.degrees(n[1]):.3f} | ")
+        if c is not None:
+            line += (f"{c[0]:.3f}, {math.degrees(c[1]):.3f} | {s[0] / c[0]:.3f}, {s[1] / c[1]:.3f} | "
+                     f"{n[0] / c[0]:.3f}, {n[1] / c[1]:.3f} |")
+        else:
+            line += "- | - | - |"
+        if args.time_domain:
+            t = r["td"]
+            line += f" {t[0]:.3f}, {math.degrees(t[1]):.3f} | {t[0] / s[0]:.3f}, {t[1] / s[1]:.3f} |"
+        print(line, flush=True)
     return 0
 
 

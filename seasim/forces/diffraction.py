@@ -12,18 +12,34 @@ a exp(i (eps + k (X_0 cos beta + Y_0 sin beta))), so
     F_D(t) = r(t) sum_j Re[ X(omega_e,j, b_j) a_j exp(i (eps_j + k_j (X_0 cos beta_j + Y_0 sin beta_j) - omega_j t)) ]
 
 with (X_0, Y_0) the body origin's actual horizontal position (its forward motion makes
-the encounter frequency appear) and r(t) the realisation's start ramp.  Stated
-approximations: X is the zero-speed coefficient looked up at the encounter frequency
-|omega_e| = |omega - k U cos b| (the "encounter-frequency mapping"; speed effects on the
-scattering problem itself are neglected); linear in omega between database frequencies,
-0 outside their range (no diffraction is resolved there); linear in heading, and for
-b in (pi, 2 pi) mirrored from 2 pi - b with sway, roll and yaw changing sign (a
-port-starboard symmetric hull); body axes taken as the mean frame (linear theory).
+the encounter frequency appear: omega_j - k_j U cos b_j, signed) and r(t) the realisation's
+start ramp.  Each component's X, by ``speed_model``:
+
+* ``"encounter_mapping"``: the zero-speed coefficient looked up at the encounter frequency
+  |omega_e|.  A component the ship overtakes (omega_e < 0, following and quartering seas)
+  is seen in the ship's frame as the apparent wave of heading b + pi, frequency |omega_e|
+  and conjugate phase: a cos(k x cos b - omega_e t + eps) = a cos(k x cos(b + pi) - |omega_e| t
+  - eps), so X = conj(X_0(|omega_e|, b + pi)).  Speed effects on the scattering itself are
+  neglected and the coefficient belongs to a wave of wavenumber omega_e^2/g, not k.
+* ``"forward_speed"``: Capytaine's forward-speed diffraction of the true incident wave
+  (``seasim.radiation.forward_speed_database``: a speed axis in the database file), at the
+  wave frequency omega_j and heading b_j, linear in U between the stored speeds (U = 0: the
+  zero-speed coefficient), overtaken components conjugated out of the apparent-wave form.
+* ``"auto"`` (default): "forward_speed" when the database holds a speed axis covering the
+  run's speed, else "encounter_mapping" (at U = 0 both are the zero-speed coefficient).
+
+Linear in omega between database frequencies; below the lowest, linear to 0 at omega = 0
+(the scattering vanishes in long waves); 0 above the highest (no diffraction is resolved
+there); linear in heading, and for b in (pi, 2 pi) mirrored from 2 pi - b with sway, roll
+and yaw changing sign (a port-starboard symmetric hull); body axes taken as the mean frame
+(linear theory).
 
 Settings: ``database`` (HDF5 path or Dataset of ``seasim.radiation.database``), or
 arrays ``omega`` (n_w,) [rad/s], ``heading`` (n_b,) [rad] in [0, pi], ``coefficients``
 (n_w, n_b, 6) complex [N/m, N m/m]; ``force_name`` picks the database variable
-(default "diffraction_force"; "froude_krylov_check_only" only for checks).
+(default "diffraction_force"; "froude_krylov_check_only" only for checks); ``speed_model``
+("auto", "encounter_mapping", "forward_speed"); ``forward_speed`` (a Dataset of
+``compute_forward_speed``) when the database is given as a Dataset without it.
 """
 
 from __future__ import annotations
@@ -56,8 +72,15 @@ def kernel(t, state, params, out6, dstate):
             out6[i] += r * (x_re[j, i] * c - x_im[j, i] * s)
 
 
+SPEED_MODELS = ("auto", "encounter_mapping", "forward_speed")
+
+
 def _interpolate(omega_db, heading_db, coeff, omega_e, b):
-    """X at (omega_e, b) for each component: linear in omega (0 outside), linear in heading."""
+    """X at (omega_e, b) for each component: linear in omega (to 0 at omega = 0 below the
+    grid, 0 above it), linear in heading."""
+    grid = np.concatenate([[0.0], omega_db]) if omega_db[0] > 0 else omega_db
+    coeff = np.concatenate([np.zeros((1,) + coeff.shape[1:], complex), coeff]) if omega_db[0] > 0 else coeff
+    omega_db = grid
     b = np.mod(b, 2 * np.pi)
     mirror = b > np.pi
     b = np.where(mirror, 2 * np.pi - b, b)
@@ -76,6 +99,26 @@ def _interpolate(omega_db, heading_db, coeff, omega_e, b):
         if mirror[j]:
             out[j] *= MIRROR_SIGN
     return out
+
+
+def _zero_speed_dataset(settings):
+    from seasim.radiation.database import read_database
+
+    db = settings["database"]
+    return read_database(db) if not hasattr(db, "data_vars") else db
+
+
+def _forward_speed_data(settings, name):
+    """The database's forward-speed diffraction (None if absent or not the diffraction force)."""
+    if name != "diffraction_force":
+        return None
+    if "forward_speed" in settings:
+        return settings["forward_speed"]
+    if "database" not in settings:
+        return None
+    from seasim.radiation.forward_speed_database import read_forward_speed
+
+    return read_forward_speed(settings["database"])
 
 
 def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw: float = 0.0) -> ForceModel:
@@ -109,15 +152,41 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
     if heading_db.min() < -1e-9 or heading_db.max() > np.pi + 1e-9:
         raise ForceSettingError(f"{WHERE}heading: got {heading_db.min():.3g}..{heading_db.max():.3g} rad, expected "
                                 "headings in [0, pi] (the other half is mirrored)")
+    speed_model = settings.get("speed_model", "auto")
+    if speed_model not in SPEED_MODELS:
+        raise ForceSettingError(f"{WHERE}speed_model: got {speed_model!r}, expected one of {list(SPEED_MODELS)}")
+    fs = _forward_speed_data(settings, name)
+    U = float(context.speed)
+    if speed_model == "forward_speed" and fs is None:
+        raise ForceSettingError(f"{WHERE}speed_model: 'forward_speed' needs a database with a speed axis "
+                                "(python tools/forward_speed_database.py <database> --hull ...); this one has none")
+    if speed_model == "auto":
+        speed_model = ("forward_speed" if fs is not None and U > 0 and U <= fs.forward_speed.values[-1] * (1 + 1e-9)
+                       else "encounter_mapping")
     w = context.waves
     beta = np.arctan2(w.sin_dir, w.cos_dir)
     b = beta - mean_yaw
-    omega_e = np.abs(w.omega - w.k * context.speed * np.cos(b))
-    X = _interpolate(omega_db, heading_db, coeff, omega_e, b) * w.amplitude[:, None]
+    omega_signed = w.omega - w.k * U * np.cos(b)
+    if speed_model == "forward_speed" and U > 0:
+        from seasim.radiation.forward_speed_database import ForwardSpeedDatabaseError, diffraction_at_speed
+
+        try:
+            om_fs, hd_fs, X_fs = diffraction_at_speed(fs, _zero_speed_dataset(settings), U)
+        except ForwardSpeedDatabaseError as e:
+            raise ForceSettingError(f"{WHERE}{e}") from None
+        X = _interpolate(om_fs, hd_fs, X_fs, w.omega, b)
+    else:
+        speed_model = "encounter_mapping"
+        overtaken = omega_signed < 0
+        X = _interpolate(omega_db, heading_db, coeff, np.abs(omega_signed), np.where(overtaken, b + np.pi, b))
+        X[overtaken] = np.conj(X[overtaken])
+    omega_e = np.abs(omega_signed)
+    X = X * w.amplitude[:, None]
     params = (np.ascontiguousarray(X.real), np.ascontiguousarray(X.imag), w.k, w.cos_dir, w.sin_dir, w.omega,
               w.phase, float(w.ramp_duration), np.ascontiguousarray(context.cg_body, dtype=float), np.zeros((3, 3)))
     return ForceModel(name="diffraction", kernel=kernel, params=params,
-                      settings={"force_name": name, "n_components": int(w.n_components),
+                      settings={"force_name": name, "n_components": int(w.n_components), "speed_model": speed_model,
+                                "n_overtaken_components": int(np.sum(omega_signed < 0)),
                                 "mean_yaw_rad": float(mean_yaw), "speed_m_s": float(context.speed),
                                 "encounter_frequency_range_rad_s": [float(omega_e.min()), float(omega_e.max())]
                                 if omega_e.size else []})

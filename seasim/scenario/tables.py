@@ -170,6 +170,10 @@ FORCE_TABLES = {
     "diffraction": {
         "database": Field(str, "hydrodynamic database (HDF5, seasim bem) computed about the ship's G, relative to "
                           "the scenario", required=True, example='"kcs-3k.h5"'),
+        "speed_model": Field(str, "diffraction at speed: Capytaine's forward-speed coefficients from the database's "
+                             "speed axis, the zero-speed coefficient at the encounter frequency, or auto (the first "
+                             "when the database has it)", default="auto",
+                             choices=("auto", "encounter_mapping", "forward_speed")),
     },
     "speed_controller": {
         "time_constant_s": Field(float, "time constant of the speed loop, s", default=20.0, minimum=0.0,

@@ -91,3 +91,102 @@ def test_linear_fk_coefficients_reproduce_the_nonlinear_kernel(lam_ratio, headin
     for dof in (2, 4):
         amp = np.abs(linear[:, dof]).max()
         assert np.abs(nonlinear[:, dof] - linear[:, dof]).max() < 0.02 * amp, dof
+
+
+def heading_dependent():
+    """Synthetic coefficients that differ per heading (so a wrong apparent heading shows)."""
+    omega = np.linspace(0.1, 3.0, 30)
+    heading = np.linspace(0.0, math.pi, 7)
+    X = np.zeros((omega.size, heading.size, 6), dtype=complex)
+    X[:, :, 1] = (0.5e6 - 1.0e6j) * (1.0 + heading)[None, :]
+    X[:, :, 2] = (1.0e6 + 2.0e6j) * (1.0 + 0.3 * omega)[:, None] * (1.0 + 2.0 * heading)[None, :]
+    X[:, :, 4] = -3.0e7j * (1.0 + heading)[None, :] + 1.0e7
+    return {"omega": omega, "heading": heading, "coefficients": X}
+
+
+@pytest.mark.parametrize("relative_heading_deg", [0.0, 45.0, 315.0])
+def test_overtaken_wave_is_the_apparent_wave_of_the_opposite_heading(box_ship, relative_heading_deg):
+    """Following and quartering seas, ship faster than the wave's phase speed along its
+    course (omega - k U cos b < 0): the load is that of a ship at rest in the apparent wave,
+    heading b + pi, frequency |omega_e|, with the complex amplitude of the elevation the ship
+    actually meets at its origin: Re[X(|omega_e|, b + pi) A_app exp(-i |omega_e| t)]."""
+    a, lam, U = 1.0, 40.0, 14.0
+    mu = math.radians(relative_heading_deg)
+    wave = spectra.RegularWave(2 * a, length=lam).realisation()
+    settings = heading_dependent()
+    sim = build_simulation(box_ship, wave, forces=BASE, force_settings={"diffraction": settings}, dofs=(),
+                           speed=U, heading=mu, dt=0.05, duration=40.0)
+    res = run_simulation(sim)
+    w = sim.context.waves
+    k, omega = w.k[0], w.omega[0]
+    omega_e = omega - k * U * math.cos(mu)
+    assert omega_e < -0.05                                  # overtaken
+    model = sim.settings["force_settings"]["diffraction"]
+    assert model["n_overtaken_components"] == 1 and model["speed_model"] == "encounter_mapping"
+    # the elevation met at the moving body origin, as a sinusoid at |omega_e|
+    x0 = np.array([body_origin_pose(s, sim.cg_body) for s in res.states[:, :12]])
+    beta = math.atan2(w.sin_dir[0], w.cos_dir[0])
+    eta = a * np.cos(k * (x0[:, 0] * math.cos(beta) + x0[:, 1] * math.sin(beta)) - omega * res.time + w.phase[0])
+    basis = np.column_stack([np.cos(-omega_e * res.time), np.sin(-omega_e * res.time)])
+    c, *_ = np.linalg.lstsq(basis, eta, rcond=None)
+    A_app = c[0] + 1j * c[1]                                # eta = Re[A_app exp(-i |omega_e| t)]
+    assert abs(A_app) == pytest.approx(a, rel=1e-6)
+    b_app = np.mod(mu + math.pi, 2 * math.pi)
+    mirror = b_app > math.pi
+    b_look = 2 * math.pi - b_app if mirror else b_app
+    sign = np.array([1, -1, 1, -1, 1, -1]) if mirror else np.ones(6)
+    i = res.force_names.index("diffraction")
+    for dof in (1, 2, 4):
+        coeff = settings["coefficients"][:, :, dof]
+        X_re = np.interp(b_look, settings["heading"], [np.interp(-omega_e, settings["omega"], coeff[:, h].real)
+                                                       for h in range(7)])
+        X_im = np.interp(b_look, settings["heading"], [np.interp(-omega_e, settings["omega"], coeff[:, h].imag)
+                                                       for h in range(7)])
+        expected = np.real(sign[dof] * (X_re + 1j * X_im) * A_app * np.exp(1j * omega_e * res.time))
+        np.testing.assert_allclose(res.loads[:, i, dof], expected, rtol=0, atol=1e-6 * np.abs(expected).max())
+
+
+def test_forward_speed_diffraction_is_read_at_the_wave_frequency_and_interpolated_in_speed(box_ship):
+    """speed_model = "forward_speed": X(omega, b; U) linear in U between the stored speeds
+    (U = 0: the zero-speed table), looked up at the wave's own frequency, and the overtaken
+    components conjugated out of Capytaine's apparent-wave form."""
+    import xarray as xr
+
+    base = heading_dependent()
+    speeds = np.array([5.0, 10.0])
+    Xs = np.stack([base["coefficients"] * (1 + 0.1 * U) * np.exp(0.05j * U) for U in speeds])
+    zero = xr.Dataset({"diffraction_force": (("omega", "heading", "influenced_dof"), base["coefficients"])},
+                      coords={"omega": base["omega"], "heading": base["heading"]},
+                      attrs={"g_m_s2": 9.80665, "cog_body_m": [0.0, 0.0, 6.0]})
+    fs = xr.Dataset({"diffraction_force_speed": (("forward_speed", "omega", "heading", "influenced_dof"), Xs)},
+                    coords={"forward_speed": speeds, "omega": base["omega"], "heading": base["heading"]})
+    from seasim.forces import diffraction
+    from seasim.radiation.forward_speed_database import diffraction_at_speed
+
+    for U, lam, mu in ((7.5, 120.0, math.pi), (7.5, 40.0, 0.0)):
+        om, hd, X = diffraction_at_speed(fs, zero, U)
+        w0 = math.sqrt(9.80665 * 2 * math.pi / lam)
+        k0 = w0 * w0 / 9.80665
+        h = 0 if mu == 0.0 else 6
+        row = 0.5 * (Xs[0] + Xs[1])
+        overtaken = (w0 - k0 * 5.0 * math.cos(mu) < 0, w0 - k0 * 10.0 * math.cos(mu) < 0)
+        wave = spectra.RegularWave(2.0, length=lam).realisation()
+        sim = build_simulation(box_ship, wave, forces=BASE, dofs=(), speed=U, heading=mu, dt=0.05, duration=0.1,
+                               force_settings={"diffraction": {"database": zero, "forward_speed": fs,
+                                                               "speed_model": "forward_speed"}})
+        m = next(f for f in sim.forces if f.name == "diffraction")
+        got = m.params[0][0] + 1j * m.params[1][0]          # X a of the one component, amplitude 1 m
+        expected = np.array([np.interp(w0, om, X[:, h, d].real) + 1j * np.interp(w0, om, X[:, h, d].imag)
+                             for d in range(6)])
+        np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-6)
+        if not any(overtaken):
+            ref = np.array([np.interp(w0, base["omega"], row[:, h, d].real)
+                            + 1j * np.interp(w0, base["omega"], row[:, h, d].imag) for d in range(6)])
+            np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-6)
+        else:
+            # at the stored 10 m/s this wave is overtaken: that row enters conjugated
+            _, _, X10 = diffraction_at_speed(fs, zero, 10.0)
+            over = om - om ** 2 / 9.80665 * 10.0 * math.cos(mu) < 0
+            assert over.any() and (~over).any()
+            np.testing.assert_allclose(X10[over, h], np.conj(Xs[1][over, h]), rtol=1e-12)
+            np.testing.assert_allclose(X10[~over, h], Xs[1][~over, h], rtol=1e-12)

@@ -1,0 +1,56 @@
+"""Add Capytaine forward-speed coefficients (diffraction per heading, heave-pitch radiation)
+with a speed axis to a radiation database file (seasim.radiation.forward_speed_database).
+
+    python tools/forward_speed_database.py seasim/data/bem/s175-1k-kg955.h5 --hull s175 \
+        --resolution 1k --froude 0.1 0.2 0.25 --omega-stride 2
+
+One BEM solve per (speed, frequency, heading) plus two per (speed, frequency): minutes on
+a 1k mesh. The database must have been computed on the same library mesh (its pose and G
+are used). Prints the wall time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def main(argv=None) -> int:
+    import numpy as np
+
+    from hulls.library import load_hull
+    from seasim.radiation.database import read_database
+    from seasim.radiation.forward_speed_database import compute_forward_speed, write_forward_speed
+
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("database")
+    p.add_argument("--hull", required=True)
+    p.add_argument("--resolution", default="1k")
+    p.add_argument("--froude", type=float, nargs="+", default=[0.1, 0.2, 0.25])
+    p.add_argument("--omega-stride", type=int, default=1, help="use every n-th database frequency")
+    p.add_argument("--headings", type=float, nargs="*", default=None, help="subset of the database headings, deg")
+    p.add_argument("--no-radiation", action="store_true")
+    args = p.parse_args(argv)
+    ds = read_database(args.database)
+    hull = load_hull(args.hull, args.resolution)
+    speeds = np.array(args.froude) * math.sqrt(9.80665 * hull.lpp)
+    omegas = ds.omega.values[::args.omega_stride]
+    headings = None if args.headings is None else np.radians(args.headings)
+    t0 = time.perf_counter()
+    fs = compute_forward_speed(ds, hull.mesh, speeds, omegas=omegas, headings=headings,
+                               radiation=not args.no_radiation,
+                               progress=lambda s, w: print(f"  U {speeds[s]:.2f} m/s, omega {omegas[w]:.3f} rad/s",
+                                                           flush=True))
+    write_forward_speed(fs, args.database)
+    print(f"{args.database}: forward speeds {np.round(speeds, 3).tolist()} m/s (Fn {args.froude}), "
+          f"{omegas.size} frequencies, {fs.heading.size} headings, {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
