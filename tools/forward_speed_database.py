@@ -2,7 +2,7 @@
 with a speed axis to a radiation database file (seasim.radiation.forward_speed_database).
 
     python tools/forward_speed_database.py seasim/data/bem/s175-1k-kg955.h5 --hull s175 \
-        --resolution 1k --froude 0.1 0.2 0.25 --omega-stride 2
+        --resolution 1k --froude 0.124 0.25 --omega-min 0.4 --omega-max 0.8 --headings 0 180 --no-radiation
 
 One BEM solve per (speed, frequency, heading) plus two per (speed, frequency): minutes on
 a 1k mesh. The database must have been computed on the same library mesh (its pose and G
@@ -33,6 +33,8 @@ def main(argv=None) -> int:
     p.add_argument("--resolution", default="1k")
     p.add_argument("--froude", type=float, nargs="+", default=[0.1, 0.2, 0.25])
     p.add_argument("--omega-stride", type=int, default=1, help="use every n-th database frequency")
+    p.add_argument("--omega-min", type=float, default=None, help="only database frequencies from this, rad/s")
+    p.add_argument("--omega-max", type=float, default=None, help="only database frequencies up to this, rad/s")
     p.add_argument("--headings", type=float, nargs="*", default=None, help="subset of the database headings, deg")
     p.add_argument("--no-radiation", action="store_true")
     args = p.parse_args(argv)
@@ -40,6 +42,10 @@ def main(argv=None) -> int:
     hull = load_hull(args.hull, args.resolution)
     speeds = np.array(args.froude) * math.sqrt(9.80665 * hull.lpp)
     omegas = ds.omega.values[::args.omega_stride]
+    if args.omega_min is not None:
+        omegas = omegas[omegas >= args.omega_min]
+    if args.omega_max is not None:
+        omegas = omegas[omegas <= args.omega_max]
     headings = None if args.headings is None else np.radians(args.headings)
     t0 = time.perf_counter()
     fs = compute_forward_speed(ds, hull.mesh, speeds, omegas=omegas, headings=headings,

@@ -98,9 +98,11 @@ def rao_rows(hull, resolution, loading, kg, database, froudes, lams, *, time_dom
     from hulls.library import load_hull
     from seasim.radiation.bem import MeanPose, capytaine_body
     from seasim.radiation.database import read_database
+    from seasim.radiation.forward_speed_database import read_forward_speed
     from seasim.radiation.rao import capytaine_forward_speed_rao, time_domain_model_rao
 
     ds = read_database(database)
+    fs = read_forward_speed(database)
     ship = build_ship(hull, resolution, loading, kg)
     lpp = ship.hydrostatics.lpp
     body = None
@@ -113,12 +115,14 @@ def rao_rows(hull, resolution, loading, kg, database, froudes, lams, *, time_dom
         for lam in lams:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                amp, sim, w0, we = heave_pitch_simulation(ship, ds, lam, speed, run=time_domain)
+                amp, sim, w0, we = heave_pitch_simulation(ship, database, lam, speed, run=time_domain)
             M = np.diag([sim.mass, sim.inertia[1, 1]])
             C = restoring_matrix(sim)
             row = {"fn": fn, "speed": speed, "lam": lam, "omega0": w0, "omega_e": we,
                    "stf": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed)),
                    "none": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, speed_terms="none"))}
+            if fs is not None:
+                row["stf_fsd"] = np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, forward_speed=fs))
             if capytaine:
                 row["cpt"] = np.abs(capytaine_forward_speed_rao(body, M, C, w0, speed=speed,
                                                                 rho=float(ds.attrs["rho_kg_m3"]),
@@ -145,24 +149,20 @@ def main(argv=None) -> int:
     rows = rao_rows(args.hull, args.resolution, args.loading, args.kg, database, args.froude, args.lam,
                     time_domain=args.time_domain, capytaine=not args.no_capytaine)
     print(f"{args.hull} {args.resolution} mesh, database {Path(database).name}, head seas; heave m/m, pitch deg/m")
-    head = "| Fn | lambda/L | omega_e | FD stf h, p | FD none h, p | cpt U h, p | stf/cpt h, p | none/cpt h, p |"
-    if args.time_domain:
-        head += " TD h, p | TD/stf h, p |"
+    cols = [("none", "FD none"), ("stf", "FD stf"), ("stf_fsd", "FD stf+fsD"), ("td", "TD"), ("cpt", "cpt U")]
+    cols = [(k, n) for k, n in cols if k in rows[0]]
+    head = "| Fn | lambda/L | omega_e | " + " | ".join(f"{n} h, p" for _, n in cols) + " |"
+    ref = "cpt" if "cpt" in rows[0] else None
+    if ref:
+        head += " " + " | ".join(f"{n}/cpt h, p" for k, n in cols if k != "cpt") + " |"
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
     for r in rows:
-        s, n = r["stf"], r["none"]
-        c = r.get("cpt")
-        line = (f"| {r['fn']:.2f} | {r['lam']:.1f} | {r['omega_e']:.3f} | {s[0]:.3f}, {math.degrees(s[1]):.3f} | "
-                f"{n[0]:.3f}, {math.degrees(n[1]):.3f} | ")
-        if c is not None:
-            line += (f"{c[0]:.3f}, {math.degrees(c[1]):.3f} | {s[0] / c[0]:.3f}, {s[1] / c[1]:.3f} | "
-                     f"{n[0] / c[0]:.3f}, {n[1] / c[1]:.3f} |")
-        else:
-            line += "- | - | - |"
-        if args.time_domain:
-            t = r["td"]
-            line += f" {t[0]:.3f}, {math.degrees(t[1]):.3f} | {t[0] / s[0]:.3f}, {t[1] / s[1]:.3f} |"
+        line = f"| {r['fn']:.3f} | {r['lam']:.2f} | {r['omega_e']:.3f} | "
+        line += " | ".join(f"{r[k][0]:.3f}, {math.degrees(r[k][1]):.3f}" for k, _ in cols) + " |"
+        if ref:
+            line += " " + " | ".join(f"{r[k][0] / r[ref][0]:.3f}, {r[k][1] / r[ref][1]:.3f}"
+                                     for k, _ in cols if k != "cpt") + " |"
         print(line, flush=True)
     return 0
 

@@ -24,7 +24,9 @@ start ramp.  Each component's X, by ``speed_model``:
 * ``"forward_speed"``: Capytaine's forward-speed diffraction of the true incident wave
   (``seasim.radiation.forward_speed_database``: a speed axis in the database file), at the
   wave frequency omega_j and heading b_j, linear in U between the stored speeds (U = 0: the
-  zero-speed coefficient), overtaken components conjugated out of the apparent-wave form.
+  zero-speed coefficient), overtaken components conjugated out of the apparent-wave form;
+  components outside its frequency band fall back to the encounter mapping (counted in the
+  model's settings).
 * ``"auto"`` (default): "forward_speed" when the database holds a speed axis covering the
   run's speed, else "encounter_mapping" (at U = 0 both are the zero-speed coefficient).
 
@@ -174,12 +176,19 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
             om_fs, hd_fs, X_fs = diffraction_at_speed(fs, _zero_speed_dataset(settings), U)
         except ForwardSpeedDatabaseError as e:
             raise ForceSettingError(f"{WHERE}{e}") from None
-        X = _interpolate(om_fs, hd_fs, X_fs, w.omega, b)
+    # every component by the encounter mapping first; those inside the forward-speed
+    # database's frequency band then from it
+    overtaken = omega_signed < 0
+    X = _interpolate(omega_db, heading_db, coeff, np.abs(omega_signed), np.where(overtaken, b + np.pi, b))
+    X[overtaken] = np.conj(X[overtaken])
+    n_speed_db = 0
+    if speed_model == "forward_speed" and U > 0:
+        inside = (w.omega >= om_fs[0] - 1e-12) & (w.omega <= om_fs[-1] + 1e-12)
+        n_speed_db = int(inside.sum())
+        if n_speed_db:
+            X[inside] = _interpolate(om_fs, hd_fs, X_fs, w.omega[inside], b[inside])
     else:
         speed_model = "encounter_mapping"
-        overtaken = omega_signed < 0
-        X = _interpolate(omega_db, heading_db, coeff, np.abs(omega_signed), np.where(overtaken, b + np.pi, b))
-        X[overtaken] = np.conj(X[overtaken])
     omega_e = np.abs(omega_signed)
     X = X * w.amplitude[:, None]
     params = (np.ascontiguousarray(X.real), np.ascontiguousarray(X.imag), w.k, w.cos_dir, w.sin_dir, w.omega,
@@ -187,6 +196,7 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
     return ForceModel(name="diffraction", kernel=kernel, params=params,
                       settings={"force_name": name, "n_components": int(w.n_components), "speed_model": speed_model,
                                 "n_overtaken_components": int(np.sum(omega_signed < 0)),
+                                "n_components_from_forward_speed_database": n_speed_db,
                                 "mean_yaw_rad": float(mean_yaw), "speed_m_s": float(context.speed),
                                 "encounter_frequency_range_rad_s": [float(omega_e.min()), float(omega_e.max())]
                                 if omega_e.size else []})

@@ -144,7 +144,7 @@ def _check_2x2(name, a):
 
 def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 0.0, heading: float = math.pi,
                           g: float = 9.80665, coefficients=None,
-                          speed_terms: str = "salvesen_tuck_faltinsen") -> np.ndarray:
+                          speed_terms: str = "salvesen_tuck_faltinsen", forward_speed=None) -> np.ndarray:
     """(heave, pitch) complex RAO (m/m, rad/m) of the time-domain model's linearisation (model 1).
 
     ds: a radiation database (``seasim.radiation.database``) about G. mass: diag(m, I_55)
@@ -154,6 +154,9 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     A(omega), B(omega), e.g. the frequency response of the memory model the simulation
     actually uses (state-space fit or K(t)), to separate the fit error from the rest.
     speed_terms: as the radiation force models' setting ("salvesen_tuck_faltinsen" or "none").
+    forward_speed: the database's forward-speed data (``seasim.radiation.forward_speed_database``):
+    the diffraction force is then Capytaine's at speed, at omega_0 (the diffraction force
+    model's ``speed_model = "forward_speed"``), instead of the zero-speed one at omega_e.
     """
     M = _check_2x2("mass", mass)
     C = _check_2x2("restoring", restoring)
@@ -174,6 +177,15 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     X_fk = ds["froude_krylov_check_only"].values[:, h, :]
     X_d = ds["diffraction_force"].values[:, h, :]
     X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(we, om, X_d[:, i]) for i in idx])
+    if forward_speed is not None and speed > 0:
+        from seasim.radiation.forward_speed_database import diffraction_at_speed
+
+        om_fs, hd_fs, X_fs = diffraction_at_speed(forward_speed, ds, speed)
+        if not (om_fs[0] <= omega0 <= om_fs[-1]):
+            raise RAOInputError(f"omega0: {omega0:.4g} rad/s is outside the forward-speed database's "
+                                f"{om_fs[0]:.4g}..{om_fs[-1]:.4g} rad/s.")
+        hf = int(np.argmin(np.abs(np.mod(hd_fs - heading + math.pi, 2 * math.pi) - math.pi)))
+        X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(omega0, om_fs, X_fs[:, hf, i]) for i in idx])
     return np.linalg.solve(-we * we * (M + A) - 1j * we * B + C, X)
 
 
