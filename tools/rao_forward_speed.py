@@ -63,7 +63,8 @@ def restoring_matrix(sim):
 
 
 def heave_pitch_simulation(ship, ds, lam_ratio, speed, *, amplitude=0.5, duration=300.0, dt=0.1, run=True,
-                           speed_terms="salvesen_tuck_faltinsen", radiation="radiation_state_space"):
+                           speed_terms="salvesen_tuck_faltinsen", radiation="radiation_state_space",
+                           heading=math.pi):
     """(amplitudes (heave m, pitch rad) at omega_e or None, simulation, omega_0, omega_e)."""
     import numpy as np
 
@@ -75,9 +76,9 @@ def heave_pitch_simulation(ship, ds, lam_ratio, speed, *, amplitude=0.5, duratio
     sim = build_simulation(ship, wave, forces=("hydrostatics_froude_krylov", "gravity", radiation, "diffraction"),
                            force_settings={radiation: {"database": ds, "speed_terms": speed_terms},
                                            "diffraction": {"database": ds}},
-                           dofs=("heave", "pitch"), heading=math.pi, speed=speed, dt=dt, duration=duration)
+                           dofs=("heave", "pitch"), heading=heading, speed=speed, dt=dt, duration=duration)
     w0 = float(sim.context.waves.omega[0])
-    we = encounter_frequency(w0, speed, math.pi, float(sim.context.waves.g))
+    we = encounter_frequency(w0, speed, heading, float(sim.context.waves.g))
     if not run:
         return None, sim, w0, we
     res = run_simulation(sim)

@@ -173,10 +173,18 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
         A6, B6 = coefficients(we)
     A_U, B_U = model_impedance(A6, B6, we, speed, speed_terms)
     A, B = A_U[np.ix_(idx, idx)], B_U[np.ix_(idx, idx)]
-    h = int(np.argmin(np.abs(np.mod(ds["heading"].values - heading + math.pi, 2 * math.pi) - math.pi)))
-    X_fk = ds["froude_krylov_check_only"].values[:, h, :]
-    X_d = ds["diffraction_force"].values[:, h, :]
-    X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(we, om, X_d[:, i]) for i in idx])
+    def nearest(b):
+        return int(np.argmin(np.abs(np.mod(ds["heading"].values - b + math.pi, 2 * math.pi) - math.pi)))
+
+    X_fk = ds["froude_krylov_check_only"].values[:, nearest(heading), :]
+    overtaken = omega0 - omega0 * omega0 / g * speed * math.cos(heading) < 0
+    # an overtaken wave: the diffraction of the apparent wave (b + pi, conjugate phase), and the
+    # whole excitation conjugated to the exp(-i |omega_e| t) of the response
+    X_d = ds["diffraction_force"].values[:, nearest(heading + math.pi if overtaken else heading), :]
+    X = np.array([_interp(omega0, om, X_fk[:, i]) + (np.conj(_interp(we, om, X_d[:, i])) if overtaken
+                                                      else _interp(we, om, X_d[:, i])) for i in idx])
+    if overtaken:
+        X = np.conj(X)
     if forward_speed is not None and speed > 0:
         from seasim.radiation.forward_speed_database import diffraction_at_speed
 
@@ -186,6 +194,8 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
                                 f"{om_fs[0]:.4g}..{om_fs[-1]:.4g} rad/s.")
         hf = int(np.argmin(np.abs(np.mod(hd_fs - heading + math.pi, 2 * math.pi) - math.pi)))
         X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(omega0, om_fs, X_fs[:, hf, i]) for i in idx])
+        if overtaken:
+            X = np.conj(X)
     return np.linalg.solve(-we * we * (M + A) - 1j * we * B + C, X)
 
 
