@@ -21,10 +21,12 @@ Kinetics (Newton-Euler about G in body axes, Fossen 2011 eq 3.44 with r_G = 0):
     (M_RB + A_inf) nu' + C_RB(nu) nu = tau,   C_RB(nu) nu = [m omega x v ; omega x (I omega)]
 
 M_RB = diag(m, m, m, I) with I the 3x3 inertia tensor about G.  A_inf (infinite-
-frequency added mass, body axes) sits on the left-hand side; its own Coriolis and
-centripetal terms (-A_inf-dependent C_A(nu) of Fossen) and the U-dependent added-mass
-terms of Perez & Fossen's seakeeping frame are dropped (linear radiation acts on the
-perturbation velocities only; see ``seasim.forces.radiation_state_space``).
+frequency added mass, body axes) sits on the left-hand side.  At forward speed the
+Coriolis terms with u = U are the change to the moving frame for the ship's own mass
+(m w' - m U q = m z'': M_RB alone gives M_RB xi'' in the seakeeping frame); the added
+mass's U-dependent terms (the linearised Munk moment U L^T A_inf dnu and its memory part)
+belong to the radiation force models, not here (``seasim.radiation.forward_speed``);
+the added mass's Coriolis terms quadratic in the perturbation velocities are dropped.
 
 Fixed degrees of freedom: their body-axis velocity is prescribed (kept at its initial
 value, e.g. u = U for a fixed surge) and their acceleration is zero.  The free block

@@ -185,3 +185,20 @@ def test_convolution_speed_terms_in_time_match_the_formulation(kcs):
     got = amplitude["salvesen_tuck_faltinsen"] - amplitude["none"]
     assert abs(got - expected) < 0.03 * abs(expected), (got, expected)
     assert abs(expected) > 0.2 * abs(amplitude["none"])   # and the speed terms matter here
+
+
+def test_rigid_body_coriolis_is_only_the_change_of_frame():
+    """At speed U with pitch rate q, the body-axis heave acceleration from the rigid-body
+    kernel is tau_z/m + U q: the earth heave acceleration z'' = w' - U q (w = z' + U theta)
+    is tau_z/m, with no U term left over for the radiation to duplicate."""
+    from seasim.kernels.rigid_body import free_inverse_mass, rigid_body_derivative
+
+    m, U, q, tau_z = 2.0e7, 9.0, 0.013, 3.0e6
+    inertia = np.diag([1e9, 5e10, 5e10])
+    M = np.zeros((6, 6)); M[:3, :3] = m * np.eye(3); M[3:, 3:] = inertia
+    inv = free_inverse_mass(M, np.ones(6, bool))
+    state = np.zeros(12); state[6] = U; state[10] = q
+    d = np.zeros(12)
+    tau = np.zeros(6); tau[2] = tau_z
+    rigid_body_derivative(state, tau, m, inertia, inv, np.empty((3, 3)), d)
+    assert d[8] - U * q == pytest.approx(tau_z / m, rel=1e-12)
