@@ -156,7 +156,8 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     speed_terms: as the radiation force models' setting ("salvesen_tuck_faltinsen" or "none").
     forward_speed: the database's forward-speed data (``seasim.radiation.forward_speed_database``):
     the diffraction force is then Capytaine's at speed, at omega_0 (the diffraction force
-    model's ``speed_model = "forward_speed"``), instead of the zero-speed one at omega_e.
+    model's ``speed_model = "forward_speed"``), instead of the zero-speed one at omega_e,
+    where omega_0 is inside its frequency band (outside it, as the force model, the mapping).
     """
     M = _check_2x2("mass", mass)
     C = _check_2x2("restoring", restoring)
@@ -189,9 +190,8 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
         from seasim.radiation.forward_speed_database import diffraction_at_speed
 
         om_fs, hd_fs, X_fs = diffraction_at_speed(forward_speed, ds, speed)
-        if not (om_fs[0] <= omega0 <= om_fs[-1]):
-            raise RAOInputError(f"omega0: {omega0:.4g} rad/s is outside the forward-speed database's "
-                                f"{om_fs[0]:.4g}..{om_fs[-1]:.4g} rad/s.")
+    if forward_speed is not None and speed > 0 and om_fs[0] <= omega0 <= om_fs[-1]:
+        # outside the forward-speed band the diffraction force model falls back to the mapping
         hf = int(np.argmin(np.abs(np.mod(hd_fs - heading + math.pi, 2 * math.pi) - math.pi)))
         X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(omega0, om_fs, X_fs[:, hf, i]) for i in idx])
         if overtaken:
