@@ -17,26 +17,17 @@ H/lambda = 1/230 and the wetted-mesh difference. Measured ratios time/frequency 
 Forward speed (``test_heave_pitch_rao_head_seas_forward_speed``, Fn = 0.1, U = 4.75 m/s):
 the simulator at constant speed against :func:`seasim.radiation.rao.time_domain_model_rao`,
 the frequency-domain equation of the same physics at the encounter frequency omega_e:
-
-    [-omega_e^2 M + Z(omega_e) T + C] xi = X_FK(omega_0) + X_D(omega_e),   Z = B - i omega A
-
-zero-speed A, B at omega_e acting on the body-axis velocities nu = T xi (w = z' + U theta),
-the Froude-Krylov force of the wave at its own frequency omega_0, the zero-speed
-diffraction at omega_e. A, B are those of the memory model the run uses (the state-space
-fit's or K(t)'s own frequency response), so the check is of the model's dynamics, not of
-the fit (checked against Capytaine in tests/seasim/radiation/test_shipped_state_space.py):
-4 % bound for the nonlinear FK and the time integration. Measured (``-s``): 0.975-0.998
-heave, 0.992-1.005 pitch; with Capytaine's A, B instead 0.934-0.996 and 0.992-1.033 (the
-KCS heave-pitch coupling A_35 of the fit is 9 % high, and at speed the U B_33, U A_33 terms
-carry it into heave). lambda = 0.8 L is left out at this speed: omega_e = 0.74 rad/s is the
-heave resonance, where the heave RAO hangs on the damping and the coupling; there the run
-is 0.93 of its own linearisation (pitch 1.00) and 0.76-0.84 of the Capytaine-coefficient one
-(``python tools/rao_forward_speed.py``). What both leave out at
-forward speed - the speed-dependent radiation (Capytaine's m-terms and U d phi/dx
-pressure, the pitch-row U terms, U^2 terms, A_35 != A_53) and the diffraction of the true
-incident wave at speed - is written in seasim.radiation.rao; Capytaine's own forward-speed
-RAO (model 2 there) is printed beside both, not asserted
-(``python tools/rao_forward_speed.py`` prints the same table).
+zero-speed A, B at omega_e on the body-axis velocities (w = z' + U theta) plus the pitch-row
+speed terms (together Salvesen-Tuck-Faltinsen's A(U), B(U), ``seasim.radiation.forward_speed``),
+the Froude-Krylov force of the wave at its own frequency omega_0, the zero-speed diffraction
+at omega_e (this 3k database has no forward-speed axis). A, B are those of the memory model
+the run uses (the state-space fit's or K(t)'s own frequency response), so the check is of
+the model's dynamics, not of the fit: 4 % bound for the nonlinear FK and the time
+integration. Measured (``-s``): 0.976-0.999 heave, 0.992-1.005 pitch; with Capytaine's A, B
+instead 0.937-0.997 and 0.996-1.037. lambda = 0.8 L is left out at this speed: omega_e =
+0.74 rad/s is the heave resonance, where the heave RAO hangs on the damping and the
+coupling. Capytaine's own forward-speed RAO and the S175 at 10 and 20 kn:
+``python tools/rao_forward_speed.py`` and ``test_rao_forward_speed_s175.py``.
 """
 
 import math
