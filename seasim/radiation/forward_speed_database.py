@@ -33,7 +33,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-__all__ = ["compute_forward_speed", "write_forward_speed", "read_forward_speed", "HEAVE_PITCH_DOFS"]
+__all__ = ["compute_forward_speed", "write_forward_speed", "read_forward_speed", "diffraction_at_speed",
+           "HEAVE_PITCH_DOFS"]
 
 HEAVE_PITCH_DOFS = ("Heave", "Pitch")
 DOFS = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")

@@ -160,7 +160,6 @@ def test_forward_speed_diffraction_is_read_at_the_wave_frequency_and_interpolate
                       attrs={"g_m_s2": 9.80665, "cog_body_m": [0.0, 0.0, 6.0]})
     fs = xr.Dataset({"diffraction_force_speed": (("forward_speed", "omega", "heading", "influenced_dof"), Xs)},
                     coords={"forward_speed": speeds, "omega": base["omega"], "heading": base["heading"]})
-    from seasim.forces import diffraction
     from seasim.radiation.forward_speed_database import diffraction_at_speed
 
     for U, lam, mu in ((7.5, 120.0, math.pi), (7.5, 40.0, 0.0)):
