@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit
 
 from seasim.forces.base import ForceContext, ForceModel, ForceSettingError, database_settings
-from seasim.radiation.forward_speed import speed_matrix, speed_terms_setting
+from seasim.radiation.forward_speed import ForwardSpeedInputError, speed_matrix, speed_terms_setting
 
 WHERE = "[forces.radiation_state_space] "
 
@@ -93,7 +93,10 @@ def _arrays(settings: dict):
 
 def build(context: ForceContext, settings: dict, state_offset: int) -> ForceModel:
     settings = database_settings(context, settings, WHERE)
-    speed_terms = speed_terms_setting(settings, WHERE)
+    try:
+        speed_terms = speed_terms_setting(settings)
+    except ForwardSpeedInputError as e:
+        raise ForceSettingError(f"{WHERE}{e}") from None
     settings = {k: v for k, v in settings.items() if k in ('added_mass_infinite', 'A', 'B', 'C', 'state_space')}
     a_inf = np.asarray(settings.get("added_mass_infinite", np.zeros((6, 6))), dtype=float)
     if a_inf.shape != (6, 6) or not np.all(np.isfinite(a_inf)):

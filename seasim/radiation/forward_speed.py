@@ -47,7 +47,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["SPEED_TERMS", "speed_matrix", "stf_coefficients", "stf_heave_pitch_table", "speed_terms_setting"]
+__all__ = ["SPEED_TERMS", "ForwardSpeedInputError", "speed_matrix", "stf_coefficients", "stf_heave_pitch_table",
+           "speed_terms_setting"]
 
 #: names of the ``speed_terms`` setting of the radiation force models
 SPEED_TERMS = ("salvesen_tuck_faltinsen", "none")
@@ -66,15 +67,13 @@ def speed_matrix() -> np.ndarray:
     return L
 
 
-def speed_terms_setting(settings: dict, where: str) -> str:
-    """The ``speed_terms`` setting (default: STF's), checked."""
+def speed_terms_setting(settings: dict) -> str:
+    """The ``speed_terms`` setting (default: STF's), checked (ForwardSpeedInputError)."""
     value = settings.get("speed_terms", SPEED_TERMS[0])
     if value not in SPEED_TERMS:
-        from seasim.forces.base import ForceSettingError
-
-        raise ForceSettingError(f"{where}speed_terms: got {value!r}, expected one of {list(SPEED_TERMS)} "
-                                "('none' drops the pitch/yaw forward-speed radiation terms: zero-speed radiation "
-                                "on the body-axis velocities only)")
+        raise ForwardSpeedInputError(
+            f"speed_terms: got {value!r}, expected one of {list(SPEED_TERMS)} ('none' drops the pitch/yaw "
+            "forward-speed radiation terms: zero-speed radiation on the body-axis velocities only)")
     return value
 
 
