@@ -146,8 +146,8 @@ def test_radiation_terms_are_passive_at_every_speed(kcs):
                 Bs = 0.5 * (Bs + Bs.T)
                 d = np.sqrt(np.abs(np.diag(Bs))) + 1e-30
                 eig = np.linalg.eigvalsh(Bs / np.outer(d, d))
-                # the fit's own B(omega) may dip below zero by its fit error (a few % of its peak)
-                assert eig.min() > -0.05, (fn, w, block, eig)
+                # measured: smallest normalised eigenvalue 0.053 (Fn 0) rising to 0.099 (Fn 0.35)
+                assert eig.min() > 0.0, (fn, w, block, eig)
 
 
 def test_convolution_speed_terms_in_time_match_the_formulation(kcs):
