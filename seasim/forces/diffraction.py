@@ -25,8 +25,9 @@ start ramp.  Each component's X, by ``speed_model``:
   (``seasim.radiation.forward_speed_database``: a speed axis in the database file), at the
   wave frequency omega_j and heading b_j, linear in U between the stored speeds (U = 0: the
   zero-speed coefficient), overtaken components conjugated out of the apparent-wave form;
-  components outside its frequency band fall back to the encounter mapping (counted in the
-  model's settings).
+  components outside its frequency band, or at headings it does not resolve (between two
+  stored headings further apart than the database's own step), fall back to the encounter
+  mapping (counted in the model's settings).
 * ``"auto"`` (default): "forward_speed" when the database holds a speed axis covering the
   run's speed, else "encounter_mapping" (at U = 0 both are the zero-speed coefficient).
 
@@ -100,6 +101,21 @@ def _interpolate(omega_db, heading_db, coeff, omega_e, b):
                          + 1j * np.interp(b[j], heading_db, per_heading[:, i].imag))
         if mirror[j]:
             out[j] *= MIRROR_SIGN
+    return out
+
+
+def _covered(hd_fs, heading_db, b):
+    """Components whose heading (folded into [0, pi]) the forward-speed headings resolve: on
+    one of them, or between two no further apart than the database's own heading step."""
+    f = np.mod(b, 2 * np.pi)
+    f = np.where(f > np.pi, 2 * np.pi - f, f)
+    step = float(np.max(np.diff(heading_db))) if heading_db.size > 1 else 0.0
+    out = np.zeros(f.size, bool)
+    for j, x in enumerate(f):
+        on = np.abs(hd_fs - x) < 1e-9
+        k = np.searchsorted(hd_fs, x)
+        between = 0 < k < hd_fs.size and hd_fs[k] - hd_fs[k - 1] <= step + 1e-9
+        out[j] = bool(on.any() or between)
     return out
 
 
@@ -183,7 +199,7 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
     X[overtaken] = np.conj(X[overtaken])
     n_speed_db = 0
     if speed_model == "forward_speed" and U > 0:
-        inside = (w.omega >= om_fs[0] - 1e-12) & (w.omega <= om_fs[-1] + 1e-12)
+        inside = (w.omega >= om_fs[0] - 1e-12) & (w.omega <= om_fs[-1] + 1e-12) & _covered(hd_fs, heading_db, b)
         n_speed_db = int(inside.sum())
         if n_speed_db:
             X[inside] = _interpolate(om_fs, hd_fs, X_fs, w.omega[inside], b[inside])

@@ -189,3 +189,28 @@ def test_forward_speed_diffraction_is_read_at_the_wave_frequency_and_interpolate
             assert over.any() and (~over).any()
             np.testing.assert_allclose(X10[over, h], np.conj(Xs[1][over, h]), rtol=1e-12)
             np.testing.assert_allclose(X10[~over, h], Xs[1][~over, h], rtol=1e-12)
+
+
+def test_forward_speed_diffraction_falls_back_where_it_has_no_headings(box_ship):
+    """A forward-speed axis computed for head and following seas only does not serve a
+    quartering wave (it would be interpolated across 180 deg): that component uses the
+    encounter mapping, and the model says so."""
+    import xarray as xr
+
+    base = heading_dependent()
+    fs = xr.Dataset({"diffraction_force_speed": (("forward_speed", "omega", "heading", "influenced_dof"),
+                                                 base["coefficients"][None][:, :, [0, 6]] * 1.1)},
+                    coords={"forward_speed": [8.0], "omega": base["omega"], "heading": [0.0, math.pi]})
+    zero = xr.Dataset({"diffraction_force": (("omega", "heading", "influenced_dof"), base["coefficients"])},
+                      coords={"omega": base["omega"], "heading": base["heading"]},
+                      attrs={"g_m_s2": 9.80665, "cog_body_m": [0.0, 0.0, 6.0]})
+    wave = spectra.RegularWave(2.0, length=120.0).realisation()
+    counts = {}
+    for mu_deg in (180.0, 135.0):
+        sim = build_simulation(box_ship, wave, forces=BASE, dofs=(), speed=6.0, heading=math.radians(mu_deg),
+                               dt=0.05, duration=0.1,
+                               force_settings={"diffraction": {"database": zero, "forward_speed": fs}})
+        model = sim.settings["force_settings"]["diffraction"]
+        assert model["speed_model"] == "forward_speed"
+        counts[mu_deg] = model["n_components_from_forward_speed_database"]
+    assert counts == {180.0: 1, 135.0: 0}
