@@ -10,14 +10,16 @@ Formulation (physics.md section 7; Perez & Fossen's seakeeping frame):
 * state: G in the earth frame, Z-Y-X Euler angles, body-axis velocities of G, extra
   states of force models (``seasim.kernels.rigid_body``);
 * Newton-Euler about G in body axes, (M_RB + A_inf) nu' + C_RB(nu) nu = sum of forces;
-  A_inf on the left-hand side; its Coriolis terms C_A(nu) and the U-dependent added-mass
-  and damping terms are dropped (linear seakeeping about the mean path);
+  A_inf on the left-hand side; the U-dependent added-mass and damping terms (STF's, from
+  the zero-speed memory) are in the radiation force models, the Coriolis terms of A_inf
+  quadratic in the perturbation velocities are dropped (``seasim.radiation.forward_speed``);
 * hydrostatics + Froude-Krylov: the nonlinear pressure integral on the instantaneous
   wetted hull at the true pose, rotated into body axes; gravity is the weight at G; no
   linear stiffness matrix anywhere;
-* radiation (state space or convolution) and diffraction act on / are computed with the
-  perturbation velocities nu - (U, 0, 0, 0, 0, 0) and the zero-speed coefficients at the
-  encounter frequency;
+* radiation (state space or convolution) acts on the perturbation velocities
+  nu - (U, 0, 0, 0, 0, 0) with the zero-speed memory plus its forward-speed terms;
+  diffraction per component at its encounter frequency, from Capytaine's forward-speed
+  coefficients where the database has them, else the zero-speed ones at |omega_e|;
 * fixed DOFs hold their body-axis velocity (surge at U) with zero acceleration;
 * classic RK4 at a fixed step, all forces at every stage, the whole loop compiled and
   generated once per combination of force models (``seasim.kernels.integrator``);
