@@ -2,7 +2,7 @@
 with a speed axis to a radiation database file (seasim.radiation.forward_speed_database).
 
     python tools/forward_speed_database.py seasim/data/bem/s175-1k-kg955.h5 --hull s175 \
-        --resolution 1k --froude 0.124 0.25 --omega-min 0.4 --omega-max 0.8 --headings 0 180 --no-radiation
+        --resolution 1k --froude 0.124 0.25 --omega-min 0.4 --omega-max 0.8 --no-radiation
 
 One BEM solve per (speed, frequency, heading) plus two per (speed, frequency): minutes on
 a 1k mesh. The database must have been computed on the same library mesh (its pose and G

@@ -84,3 +84,15 @@ def test_s175_following_seas_overtaken_wave():
     assert sim.settings["force_settings"]["diffraction"]["n_overtaken_components"] == 1
     print(f"\nfollowing 20 kn lambda 48 m: omega_e {we:.4f}; TD/FD heave {amp[0] / fd[0]:.4f}, pitch {amp[1] / fd[1]:.4f}")
     np.testing.assert_allclose(amp, fd, rtol=0.10)
+
+
+@pytest.mark.slow
+def test_s175_stern_quartering_seas_forward_speed_diffraction():
+    """20 kn, waves from 60 deg off the stern (b = 60 deg), lambda/L = 1.0: the forward-speed
+    diffraction at that stored heading, heave and pitch free; simulated against linearised."""
+    amp, fd, sim, w0, we = run_case(20 * KNOT, 1.0, heading=math.radians(60.0), duration=300.0)
+    d = sim.settings["force_settings"]["diffraction"]
+    assert d["speed_model"] == "forward_speed" and d["n_components_from_forward_speed_database"] == 1
+    print(f"\nstern quartering 20 kn lambda/L 1.0: omega_e {we:.4f}; TD heave {amp[0] / 0.5:.4f}, pitch "
+          f"{math.degrees(amp[1]) / 0.5:.4f} deg/m; TD/FD {amp[0] / fd[0]:.4f}, {amp[1] / fd[1]:.4f}")
+    np.testing.assert_allclose(amp, fd, rtol=0.05)
