@@ -194,16 +194,26 @@ FORCE_TABLES = {
         "database": Field(str, "radiation database: \"library\" (the ship's own, see below) or an HDF5 file "
                           "of seasim bem computed about the ship's G, relative to the scenario", default="library",
                           example='"kcs-3k.h5"'),
+        "speed_terms": Field(str, "forward-speed radiation terms of the pitch and yaw rows (Salvesen-Tuck-Faltinsen "
+                             "from the zero-speed memory), or none", default="salvesen_tuck_faltinsen",
+                             choices=("salvesen_tuck_faltinsen", "none")),
     },
     "radiation_convolution": {
         "database": Field(str, "radiation database: \"library\" (the ship's own, see below) or an HDF5 file "
                           "of seasim bem computed about the ship's G, relative to the scenario", default="library",
                           example='"kcs-3k.h5"'),
+        "speed_terms": Field(str, "forward-speed radiation terms of the pitch and yaw rows (Salvesen-Tuck-Faltinsen "
+                             "from the zero-speed memory), or none", default="salvesen_tuck_faltinsen",
+                             choices=("salvesen_tuck_faltinsen", "none")),
     },
     "diffraction": {
         "database": Field(str, "hydrodynamic database: \"library\" (the ship's own, see below) or an HDF5 file "
                           "of seasim bem computed about the ship's G, relative to the scenario", default="library",
                           example='"kcs-3k.h5"'),
+        "speed_model": Field(str, "diffraction at speed: Capytaine's forward-speed coefficients from the database's "
+                             "speed axis, the zero-speed coefficient at the encounter frequency, or auto (the first "
+                             "when the database has it)", default="auto",
+                             choices=("auto", "encounter_mapping", "forward_speed")),
     },
     "speed_controller": {
         "time_constant_s": Field(float, "time constant of the speed loop, s", default=20.0, minimum=0.0,
