@@ -9,6 +9,7 @@ from .design_wave import DESIGN_WAVE_TABLE, design_wave_height
 from .dispersion import G_STANDARD, group_velocity, phase_velocity, wave_frequency, wave_number
 from .encounter import encounter_frequency
 from .errors import SpectrumError, SpectrumWarning
+from .grids import GridChoice, RepeatTimes, choose_grid, component_count, repeat_times
 from .parametric import (ITTC, T1_OVER_TP_PM, TZ_OVER_TP_PM, Bretschneider, Jonswap,
                          OchiHubble, PiersonMoskowitz)
 from .realisation import WaveRealisation, start_ramp
@@ -28,6 +29,7 @@ __all__ = [
     "Jonswap", "LongCrested", "OchiHubble", "PiersonMoskowitz", "RealisedSpectrum",
     "RegularWave", "ScatterTable", "SeaState", "Spectrum", "SpectrumError", "SpectrumSum",
     "SpectrumWarning", "Spreading", "T1_OVER_TP_PM", "TZ_OVER_TP_PM", "TableSpectrum",
+    "GridChoice", "RepeatTimes", "choose_grid", "component_count", "repeat_times",
     "WaveRealisation", "WaveSystem", "design_wave_height", "encounter_frequency",
     "focused_wave_group", "group_velocity", "north_atlantic_scatter", "phase_velocity",
     "plot_realisation", "realise", "realise_ensemble", "realised_spectrum", "start_ramp",

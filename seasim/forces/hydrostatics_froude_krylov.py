@@ -32,6 +32,9 @@ from seasim.kernels.hull_force import (
 from seasim.kernels.wave_components import PressureModelError, pressure_model_code
 
 
+DEFAULT_QUADRATURE = "edge_midpoints"
+
+
 @njit(cache=True)
 def kernel(t, state, params, out6, dstate):
     (vertices, faces, edges, face_edges, amplitude, omega, k, cos_dir, sin_dir, phase, depth, ramp,
@@ -63,7 +66,7 @@ def build(context: ForceContext, settings: dict, state_offset: int) -> ForceMode
         mode = pressure_model_code(pressure_model)
     except PressureModelError as exc:
         raise ForceSettingError(f"[forces.hydrostatics_froude_krylov] {exc}") from None
-    quadrature = settings.get("quadrature", "edge_midpoints")
+    quadrature = settings.get("quadrature", DEFAULT_QUADRATURE)
     try:
         quadrature_id = quadrature_code(quadrature)
     except QuadratureError as exc:

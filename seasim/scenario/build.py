@@ -9,6 +9,7 @@ it; the ship's heading relative to the waves is ``[run] heading_deg``
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import spectra
@@ -61,18 +62,37 @@ def realisation_of(scenario: Scenario) -> spectra.WaveRealisation | None:
         return None
     if isinstance(state, spectra.RegularWave):
         return state.realisation(ramp_duration=sea.ramp_duration)
-    n_dir = sea.directions if any(s.spreading != "none" for s in sea.systems) else None
+    choice = grid_choice_of(scenario)
+    if choice.fell_back or choice.repeat.encounter_s < choice.duration:
+        warnings.warn(f"[sea] {choice.line()}", spectra.SpectrumWarning, stacklevel=2)
     return spectra.realise(
         state,
-        n_components=sea.components,
+        n_components=choice.n_components,
         seed=sea.seed,
         realisation=sea.realisation,
-        n_directions=n_dir,
+        n_directions=_directions_of(sea),
         rayleigh_amplitudes=sea.rayleigh_amplitudes,
-        grid=sea.frequency_grid,
+        grid=choice.grid,
+        omega_max=choice.omega_max,
         ramp_duration=sea.ramp_duration,
-        duration=scenario.run.duration,
     )
+
+
+def _directions_of(sea: SeaSpec):
+    return sea.directions if any(s.spreading != "none" for s in sea.systems) else None
+
+
+def grid_choice_of(scenario: Scenario) -> spectra.GridChoice | None:
+    """The frequency grid and component count of an irregular sea (None otherwise): the
+    scenario's, or the ones ``spectra.choose_grid`` takes from the run length, speed and
+    heading; ``.line()`` is the one-line account ``seasim validate`` prints."""
+    sea = scenario.sea
+    state = sea_state_of(sea)
+    if not isinstance(state, spectra.SeaState):
+        return None
+    run = scenario.run
+    return spectra.choose_grid(state, run.duration, run.speed, run.heading, grid=sea.frequency_grid,
+                               n_components=sea.components, n_directions=_directions_of(sea))
 
 
 def simulation_of(scenario: Scenario, ship=None, *, duration: float | None = None, calm: bool = False,

@@ -68,10 +68,10 @@ class SeaSpec:
     kind: str
     seed: int = 0
     realisation: int = 0
-    components: int = 200
+    components: int | None = None  # None: from the run length (spectra.choose_grid)
     directions: int = 1
     rayleigh_amplitudes: bool = False
-    frequency_grid: str = "random-perturbed"
+    frequency_grid: str = "auto"
     ramp_duration: float = 0.0
     depth: float = math.inf
     systems: tuple[WaveSystemSpec, ...] = ()
@@ -101,6 +101,7 @@ class OutputSpec:
     plots: bool = True
     rrd: bool = False
     mcap: bool = False
+    extra_states: bool = False
 
 
 @dataclass(frozen=True)

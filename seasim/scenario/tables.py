@@ -73,13 +73,16 @@ SEA = {
     "kind": Field(str, "irregular (spectra), regular (one wave) or calm", default="irregular", choices=SEA_KINDS),
     "seed": Field(int, "seed of the random phases (numpy SeedSequence)", default=0, minimum=0),
     "realisation": Field(int, "realisation index within the seed", default=0, minimum=0),
-    "components": Field(int, "number of frequency components per direction", default=200, minimum=1,
-                        maximum=20000),
+    "components": Field(int, "number of frequency components per wave system (default: from the run length, "
+                        "so that the record the ship encounters does not repeat within the run; "
+                        "seasim validate prints it)", minimum=1, maximum=20000, example="900"),
     "directions": Field(int, "directions per short-crested system (ignored for long-crested ones)", default=18, minimum=1, maximum=360),
     "rayleigh_amplitudes": Field(bool, "draw Rayleigh-distributed amplitudes instead of deterministic ones",
                                  default=False),
-    "frequency_grid": Field(str, "how component frequencies are placed", default="random-perturbed",
-                            choices=("random-perturbed", "equal-energy", "equal-wavenumber")),
+    "frequency_grid": Field(str, "how component frequencies are placed; auto: equal-wavenumber (fast phase-"
+                            "recurrence sums) where its encountered record does not repeat within the run, "
+                            "else random-perturbed (with a warning saying why)", default="auto",
+                            choices=("auto", "random-perturbed", "equal-energy", "equal-wavenumber")),
     "ramp_s": Field(float, "duration of the cosine start ramp, s", default=0.0, minimum=0.0),
     "depth_m": Field(float, "water depth, m (inf = deep water)", default=math.inf, minimum=0.0,
                      exclusive_minimum=True),
@@ -250,4 +253,6 @@ OUTPUTS = {
     "plots": Field(bool, "write plots (PNG)", default=True),
     "rrd": Field(bool, "write a Rerun recording", default=False),
     "mcap": Field(bool, "write an MCAP log", default=False),
+    "extra_states": Field(bool, "also record the force models' internal states (radiation memory, tank) in the "
+                          "result file", default=False),
 }
