@@ -29,8 +29,10 @@ Frequency grids (per wave system, N = ``n_components`` components on
   The wave numbers are exactly equally spaced, so the force kernel sums them by phase
   recurrence (``seasim.kernels.wave_runs``: several times faster than the direct sum
   of the other grids).  The frequencies are not equally spaced (omega ~ sqrt(k)), so
-  the record has no exact repeat period; ``repeat_period`` is given as for the
-  equal-energy grid, 2 pi over the mean frequency-bin width.  Short-crested systems:
+  the record repeats only band by band: ``repeat_period`` is that of the band that repeats
+  first at a fixed point, 2 pi / (c_g dk) of the longest waves (short-crested: divided by
+  the number of directions, each direction's own grid being n_directions dk apart); what a
+  moving ship sees is in ``spectra.grids``.  Short-crested systems:
   the directions take the bins in a fixed interleave (bin j gets direction
   perm[j mod n_directions], perm a seeded permutation), and the components are listed
   direction by direction, so that each direction holds its own uniform wavenumber grid
@@ -56,7 +58,7 @@ import operator
 
 import numpy as np
 
-from .dispersion import wave_number
+from .dispersion import group_velocity, wave_number
 from .errors import bad_input, warn
 from .realisation import WaveRealisation
 from .regular import RegularWave
@@ -133,7 +135,8 @@ def _frequency_grid(spectrum, n, lo, hi, grid, u, depth, g):
         energy = np.diff(np.interp(edges, w, cum))
         amp = np.sqrt(2.0 * np.maximum(energy, 0.0))
         width = np.diff(edges)
-        period = 2.0 * math.pi * n / (hi - lo)
+        # fixed-point repeat of the widest-spaced (longest) waves, c_g dk (per direction: x n_dir)
+        period = 2.0 * math.pi / (dk * float(np.max(group_velocity(omega, depth, g))))
         return omega, amp, width, period, total, k
     else:
         edges = _invert(w, cum, np.linspace(0.0, total, n + 1))
@@ -241,7 +244,7 @@ def realise(sea_state, *, n_components=None, seed=None, realisation=0, omega_min
         parts["phase"].append(phase[listing])
         parts["width"].append(width[listing])
         parts["k"].append(k_grid[listing])
-        periods.append(period)
+        periods.append(period / nd if grid == "equal-wavenumber" else period)
         ranges.append((lo, hi))
     omega = np.concatenate(parts["omega"])
     repeat = min(periods)

@@ -92,4 +92,9 @@ def _sea_summary(scenario, wave) -> dict:
         repeat_period_s=wave.repeat_period,
         depth_m=sea.depth,
     )
+    from seasim.scenario.build import grid_choice_of
+
+    choice = grid_choice_of(scenario)
+    if choice is not None:
+        out["frequency_grid"] = choice.line()
     return out

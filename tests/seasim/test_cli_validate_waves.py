@@ -15,8 +15,10 @@ def test_validate_shipped_scenario_json(capsys):
     report = json.loads(capsys.readouterr().out)
     assert report["ship"]["hull"] == "kcs"
     assert report["ship"]["gm_m"] == pytest.approx(0.60, abs=0.01)  # the published KCS GM
-    assert report["sea"]["components"] == 900
-    assert report["sea"]["repeat_period_s"] > report["run"]["duration_s"]
+    # the component count and grid follow from the run (spectra.choose_grid), printed in one line
+    assert report["sea"]["components"] > 900
+    assert report["sea"]["frequency_grid"].startswith(f"equal-wavenumber grid, {report['sea']['components']} ")
+    assert "does not repeat within the run" in report["sea"]["frequency_grid"]
     assert report["run"]["steps"] == 18000
 
 
