@@ -85,7 +85,8 @@ def run_command(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.close()
     ds = result.to_dataset(scenario_text=Path(args.scenario).read_text(), seed=scenario.sea.seed,
-                           extra_attrs={"realisation": scenario.sea.realisation, "sea_kind": scenario.sea.kind})
+                           extra_attrs={"realisation": scenario.sea.realisation, "sea_kind": scenario.sea.kind},
+                           extra_states=scenario.outputs.extra_states)
     output = Path(args.output) if args.output else Path(scenario.outputs.directory) / f"{name}.h5"
     write_result(ds, output)
     summary = roll_summary(result.time, result.roll, event=result.event)

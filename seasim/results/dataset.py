@@ -36,9 +36,22 @@ def _jsonable(value):
     return value
 
 
-def result_dataset(result, *, scenario_text: str = "", seed: int | None = None, extra_attrs: dict | None = None
-                   ) -> xr.Dataset:
-    """The Dataset of a ``SimulationResult`` (SI units in attrs from ``seasim.results.units``)."""
+def recorded_extra_states(state_names, extra_states: bool = False) -> list[int]:
+    """Columns of the extra states a result file holds: the named ones (a tank's angle, an
+    autopilot's rudder moment) always, a model's numbered internal states (the radiation
+    memory: tens of them, most of a file's size) only with ``extra_states``."""
+    keep = []
+    for i, name in enumerate(state_names[12:], start=12):
+        internal = name.rpartition(":")[2].isdigit()
+        if extra_states or not internal:
+            keep.append(i)
+    return keep
+
+
+def result_dataset(result, *, scenario_text: str = "", seed: int | None = None, extra_attrs: dict | None = None,
+                   extra_states: bool = False) -> xr.Dataset:
+    """The Dataset of a ``SimulationResult`` (SI units in attrs from ``seasim.results.units``);
+    ``extra_states``: also the force models' internal states (see ``recorded_extra_states``)."""
     s = result.states
     sim = result.simulation
     data = {
@@ -54,9 +67,10 @@ def result_dataset(result, *, scenario_text: str = "", seed: int | None = None, 
     if result.deck_edge_immersion is not None:
         data["deck_edge_immersion"] = (("time",), result.deck_edge_immersion)
         data["wave_elevation_at_cg"] = (("time",), result.wave_elevation_at_cg)
-    if s.shape[1] > 12:
-        data["extra_state"] = (("time", "extra"), s[:, 12:])
-        coords["extra"] = list(result.state_names[12:])
+    keep = recorded_extra_states(result.state_names, extra_states)
+    if keep:
+        data["extra_state"] = (("time", "extra"), s[:, keep])
+        coords["extra"] = [result.state_names[i] for i in keep]
     ds = xr.Dataset({k: xr.Variable(dims, v, attrs=attributes(k)) for k, (dims, v) in data.items()},
                     coords=coords)
     for name in coords:
