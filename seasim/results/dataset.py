@@ -36,16 +36,16 @@ def _jsonable(value):
     return value
 
 
+# force models whose extra states are internal (the radiation memory: tens of states, most
+# of a file's size); other models' states (a tank's angle, a rudder moment) are results
+INTERNAL_STATE_MODELS = ("radiation_state_space", "radiation_convolution")
+
+
 def recorded_extra_states(state_names, extra_states: bool = False) -> list[int]:
-    """Columns of the extra states a result file holds: the named ones (a tank's angle, an
-    autopilot's rudder moment) always, a model's numbered internal states (the radiation
-    memory: tens of them, most of a file's size) only with ``extra_states``."""
-    keep = []
-    for i, name in enumerate(state_names[12:], start=12):
-        internal = name.rpartition(":")[2].isdigit()
-        if extra_states or not internal:
-            keep.append(i)
-    return keep
+    """Columns of the extra states a result file holds: every model's but those of
+    ``INTERNAL_STATE_MODELS``, which only with ``extra_states``."""
+    return [i for i, name in enumerate(state_names[12:], start=12)
+            if extra_states or name.partition(":")[0] not in INTERNAL_STATE_MODELS]
 
 
 def result_dataset(result, *, scenario_text: str = "", seed: int | None = None, extra_attrs: dict | None = None,

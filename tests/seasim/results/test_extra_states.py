@@ -1,4 +1,4 @@
-"""Result files hold the force models' numbered internal states only when asked."""
+"""Result files hold the radiation models' internal states only when asked."""
 
 from types import SimpleNamespace
 
@@ -7,7 +7,7 @@ import numpy as np
 from seasim.results.dataset import recorded_extra_states, result_dataset
 from seasim.simulator.model import STATE_NAMES
 
-NAMES = tuple(STATE_NAMES) + tuple(f"radiation_state_space:{i}" for i in range(40)) + (
+NAMES = tuple(STATE_NAMES) + tuple(f"radiation_state_space:x{i // 6}{i % 6}_0" for i in range(36)) + (
     "anti_roll_tank:tank_angle_rad", "anti_roll_tank:tank_rate_rad_s")
 
 
@@ -19,7 +19,7 @@ def _result(n=5):
                            interrupted=False, deck_edge_immersed=False, steps_done=n, wall_time=1.0)
 
 
-def test_named_states_kept_numbered_internal_states_only_when_asked():
+def test_other_models_states_kept_radiation_states_only_when_asked():
     keep = recorded_extra_states(NAMES)
     assert [NAMES[i] for i in keep] == ["anti_roll_tank:tank_angle_rad", "anti_roll_tank:tank_rate_rad_s"]
     assert recorded_extra_states(NAMES, extra_states=True) == list(range(12, len(NAMES)))
