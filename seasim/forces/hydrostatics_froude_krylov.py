@@ -5,10 +5,12 @@ The mesh is shifted so that its origin is the centre of gravity G; the pose hand
 psi), the moment reference is G, and the earth-frame load (F_E, M_E) becomes the body
 load (R^T F_E, R^T M_E).  Restoring comes only from here (no linear stiffness matrix):
 weight is ``gravity``.  Settings: ``pressure_model`` ("wheeler_stretching" default, or
-"vertical_extrapolation"); ``quadrature`` ("edge_midpoints" default: the pressure evaluated
-at the edge midpoints of every wet sub-triangle; "vertices": evaluated at the vertices and
-the waterline cut points and taken linear in between, ~2.3x fewer wave sums, see
-``seasim.kernels.froude_krylov.hydrostatic_froude_krylov_vertex_kernel``).
+"vertical_extrapolation"); ``quadrature`` ("edge_midpoints": the pressure evaluated at the
+edge midpoints of every wet sub-triangle; "vertices": evaluated at the vertices and the
+waterline cut points and taken linear in between, ~2.3x fewer wave sums, see
+``seasim.kernels.froude_krylov.hydrostatic_froude_krylov_vertex_kernel``; "auto", the
+default: the vertex rule on meshes of >= ``VERTEX_RULE_MIN_FACES`` triangles, see
+``resolved_quadrature``).
 """
 
 from __future__ import annotations
@@ -32,7 +34,19 @@ from seasim.kernels.hull_force import (
 from seasim.kernels.wave_components import PressureModelError, pressure_model_code
 
 
-DEFAULT_QUADRATURE = "edge_midpoints"
+# "auto": the vertex rule on meshes of at least VERTEX_RULE_MIN_FACES triangles, where its
+# wave-induced heave force and roll and pitch moments stay within 1 % of the edge-midpoint
+# rule's on every library hull (0.6 % at most on the 3k meshes; up to 1.7 % on the 1k ones:
+# tests/seasim/kernels/test_vertex_rule_library.py), the edge-midpoint rule below that
+DEFAULT_QUADRATURE = "auto"
+VERTEX_RULE_MIN_FACES = 2000
+
+
+def resolved_quadrature(quadrature: str, n_faces: int) -> str:
+    """The quadrature "auto" stands for on a mesh of ``n_faces`` triangles (others as given)."""
+    if quadrature != "auto":
+        return quadrature
+    return "vertices" if n_faces >= VERTEX_RULE_MIN_FACES else "edge_midpoints"
 
 
 @njit(cache=True)
@@ -66,7 +80,7 @@ def build(context: ForceContext, settings: dict, state_offset: int) -> ForceMode
         mode = pressure_model_code(pressure_model)
     except PressureModelError as exc:
         raise ForceSettingError(f"[forces.hydrostatics_froude_krylov] {exc}") from None
-    quadrature = settings.get("quadrature", DEFAULT_QUADRATURE)
+    quadrature = resolved_quadrature(settings.get("quadrature", DEFAULT_QUADRATURE), int(context.faces.shape[0]))
     try:
         quadrature_id = quadrature_code(quadrature)
     except QuadratureError as exc:

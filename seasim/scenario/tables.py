@@ -152,8 +152,10 @@ FORCE_TABLES = {
         "pressure_model": Field(str, "incident pressure above the calm water line", default="wheeler_stretching",
                                 choices=PRESSURE_MODELS),
         "quadrature": Field(str, "where the pressure is evaluated: edge midpoints of the wet sub-triangles, or "
-                            "vertices and waterline points (linear in between, ~2.3x fewer wave sums)",
-                            default="edge_midpoints", choices=("edge_midpoints", "vertices")),
+                            "vertices and waterline points (linear in between, ~2.3x fewer wave sums); auto: "
+                            "vertices on meshes of >= 2000 triangles (within 1 % of edge midpoints there), "
+                            "edge midpoints on coarser ones", default="auto",
+                            choices=("auto", "edge_midpoints", "vertices")),
     },
     "gravity": {},
     "radiation_state_space": {

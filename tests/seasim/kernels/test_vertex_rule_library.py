@@ -64,12 +64,24 @@ def differences(name):
 
 
 @pytest.mark.parametrize("name", available())
-def test_vertex_rule_within_one_percent_of_the_edge_rule(name):
-    d = differences(name)
-    for res, (ve, v10, e10) in d.items():
-        assert np.all(ve <= TOLERANCE), (res, ve)
-        # against the fine mesh the vertex rule is no worse than the edge rule by more than 1 %
-        assert np.all(v10 <= e10 + TOLERANCE), (res, v10, e10)
+def test_default_quadrature_within_one_percent(name):
+    """The default ("auto") takes the vertex rule on the 3k meshes, where it is within 1 %
+    of the edge-midpoint rule and, against the 10k mesh, no more than 1 % worse than it;
+    on the 1k meshes (up to 1.7 % apart) it keeps the edge-midpoint rule."""
+    from seasim.forces.hydrostatics_froude_krylov import DEFAULT_QUADRATURE, resolved_quadrature
+
+    ref10 = _wave_loads(name, "10k", "edge_midpoints")
+    scale = _scale(ref10)
+    for res in ("1k", "3k"):
+        rule = resolved_quadrature(DEFAULT_QUADRATURE, load_hull(name, res).mesh.n_faces)
+        assert rule == ("vertices" if res == "3k" else "edge_midpoints")
+    e = _wave_loads(name, "3k", "edge_midpoints")
+    v = _wave_loads(name, "3k", "vertices")
+    ve = np.abs(v - e).max(axis=0) / scale
+    v10 = np.abs(v - ref10).max(axis=0) / scale
+    e10 = np.abs(e - ref10).max(axis=0) / scale
+    assert np.all(ve <= TOLERANCE), ve
+    assert np.all(v10 <= e10 + TOLERANCE), (v10, e10)
 
 
 if __name__ == "__main__":
