@@ -196,6 +196,8 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
                 n_directions=None, omega_min=None, omega_max=None) -> GridChoice:
     """The grid and component count of a run of ``duration`` s at ``speed``, ``heading``.
 
+    The equal-wavenumber grid's upper frequency is, unless given, where ``UPPER_TAIL`` of the
+    variance lies above (``upper_frequency``; passed on in ``omega_max``).
     ``grid="auto"``: the equal-wavenumber grid (the fast one) when its encountered record
     does not repeat within the run with ``n_components`` (or with the count of
     :func:`component_count` when None) and it needs at most ``MAX_COUNT_RATIO`` times the
@@ -209,6 +211,8 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
         return int(n_components) if n_components is not None else component_count(sea_state, d, g, speed,
                                                                                    heading, **kw)
 
+    if grid == "equal-wavenumber" and omega_max is None:
+        kw["omega_max"] = omega_max = upper_frequency(sea_state)
     if grid != "auto":
         n = count(grid)
         rep = repeat_times(sea_state, n, grid, speed, heading, **kw)
