@@ -24,8 +24,11 @@ Frequency grids (per wave system, N = ``n_components`` components on
   are kept in ``WaveRealisation.bin_width``).
 
 * ``"equal-wavenumber"``: N equal bins in wave number between k(omega_min) and
-  k(omega_max); k_j at the bin centre (no offset), omega_j from the dispersion
-  relation, a_j = sqrt(2 E_j) with E_j the exact energy of the bin's frequency range.
+  k(omega_max); k_j at the same seeded fraction u_0 (the first frequency offset) of every
+  bin, so the grid stays exactly uniform within a realisation and is shifted at random
+  between realisations (ensemble statistics of a response narrower than dk are then
+  unbiased); omega_j from the dispersion relation, a_j = sqrt(2 E_j) with E_j the exact
+  energy of the bin's frequency range.
   The wave numbers are exactly equally spaced, so the force kernel sums them by phase
   recurrence (``seasim.kernels.wave_runs``: several times faster than the direct sum
   of the other grids).  The frequencies are not equally spaced (omega ~ sqrt(k)), so
@@ -128,7 +131,10 @@ def _frequency_grid(spectrum, n, lo, hi, grid, u, depth, g):
     elif grid == "equal-wavenumber":
         k_lo, k_hi = wave_number(lo, depth, g), wave_number(hi, depth, g)
         dk = (k_hi - k_lo) / n
-        k = k_lo + (np.arange(n) + 0.5) * dk
+        # one seeded offset for all bins (u[0]): the wave numbers stay exactly equally
+        # spaced, and over the realisations each component sweeps its bin, so an ensemble
+        # samples a response peak narrower than dk without bias (a fixed grid would not)
+        k = k_lo + (np.arange(n) + u[0]) * dk
         k_edges = k_lo + np.arange(n + 1) * dk
         edges = np.clip(_omega_of_k(k_edges, depth, g), lo, hi)
         omega = _omega_of_k(k, depth, g)
