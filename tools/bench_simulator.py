@@ -11,11 +11,13 @@ and the wave-kernel work per force evaluation: wet points x components and the b
 an AVX2 core puts on it (see ``BOUND``).
 
 Physical limit of one force evaluation: the pressure needs, per wet quadrature point and
-wave component, one complex multiply-add on the phase-recurrence path (4 FMAs);
-an AVX2 core does 2 FMA units x 4 doubles = 8 FMA per cycle, about 25-30 G FMA/s at
-3-3.5 GHz, so 2,000 points x 900 components = 1.8 M point-components, 7.2 M FMA, cost
-at least ~0.25-0.3 ms, and ~0.5 ms with the loads, stores and the per-point set-up.
-The table prints that bound per scenario next to the measured time per evaluation.
+wave component, one complex multiply-add on the phase-recurrence path (4 FMAs), and
+Wheeler stretching needs two such sweeps (the elevation first, then the pressure at the
+stretched height); an AVX2 core does 2 FMA units x 4 doubles = 8 FMA per cycle, about
+24 G FMA/s at 3 GHz, so 2,000 points x 900 components = 1.8 M point-components cost at
+least 0.3 ms per sweep, 0.6 ms for both (and more with the loads, stores and per-point
+set-up).  The table prints that two-sweep bound per scenario next to the measured time
+per evaluation (which also holds the clipping, the integration and the other forces).
 
 Issue 6 target: 6-DOF, ~3k triangles, 100 long-crested components, dt = 0.05 s at >= 50 x real time.
 
@@ -40,9 +42,9 @@ from seasim.ship import ship_from_spec
 from seasim.simulator import DOF_NAMES, build_simulation, run_simulation
 
 
-# AVX2 core: 2 FMA units x 4 doubles per cycle at ~3 GHz; 4 FMA per point-component
+# AVX2 core: 2 FMA units x 4 doubles per cycle at ~3 GHz
 FMA_PER_SECOND = 2 * 4 * 3.0e9
-FMA_PER_POINT_COMPONENT = 4
+FMA_PER_POINT_COMPONENT = 8  # two sweeps (elevation, then pressure under the stretched surface) of 4 FMA
 
 
 def wet_points(sim) -> int:
@@ -78,7 +80,8 @@ def bench_scenarios(paths, steps: int, repeats: int) -> None:
     from seasim.scenario.build import simulation_of
 
     print(f"scenarios as shipped, {steps} steps, best of {repeats} runs after a first (compiling) run; "
-          f"bound: {FMA_PER_POINT_COMPONENT} FMA per wet point and component at {FMA_PER_SECOND / 1e9:.0f} G FMA/s")
+          f"bound: {FMA_PER_POINT_COMPONENT} FMA per wet point and component (two sweeps of one complex "
+          f"multiply-add) at {FMA_PER_SECOND / 1e9:.0f} G FMA/s")
     print(f"{'scenario':28s} {'forces':>6s} {'grid':16s} {'comps':>5s} {'quad':8s} {'dt':>5s} {'steps/s':>8s} "
           f"{'x real':>7s} {'ms/eval':>8s} {'points':>6s} {'bound ms':>8s} {'first s':>7s}")
     for path in paths:
@@ -99,7 +102,10 @@ def bench_scenarios(paths, steps: int, repeats: int) -> None:
             rate = max(rate, res.steps_done / res.wall_time)
         points = wet_points(sim)
         bound = 1e3 * points * nc * FMA_PER_POINT_COMPONENT / FMA_PER_SECOND
-        grid = scenario.sea.frequency_grid if scenario.sea.kind == "irregular" else scenario.sea.kind
+        from seasim.scenario.build import grid_choice_of
+
+        choice = grid_choice_of(scenario)
+        grid = choice.grid if choice is not None else scenario.sea.kind
         print(f"{Path(path).stem:28s} {len(sim.forces):6d} {grid:16s} {nc:5d} {quad[:8]:8s} {sim.dt:5.3g} "
               f"{rate:8.1f} {rate * sim.dt:7.1f} {1e3 / (4 * rate):8.3f} {points:6d} {bound:8.3f} {first:7.1f}",
               flush=True)
