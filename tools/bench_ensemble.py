@@ -187,8 +187,8 @@ def main() -> int:
             full = scenario.run.duration
             per = 60.0 / steady[2] * full / args.duration  # s per realisation pair-slot at full length
             print(f"estimate: seasim ensemble {args.scenario} -n 50 --workers 2 ({full:g} s each) ~ "
-                  f"{50 * per / 60:.0f} min (steady 2-worker rate scaled by the run length; the grid the "
-                  f"full length needs has more components than the {args.duration:g} s runs here: time it to be sure)")
+                  f"{50 * per / 60:.0f} min (the steady 2-worker rate of the {args.duration:g} s runs, on the full-length "
+                  f"grid, scaled by the run length)")
     return 0
 
 

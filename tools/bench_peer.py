@@ -10,7 +10,8 @@ on the same size of case (a quarter of its RK4 step), so the target is <= 0.76 m
 
 Sweep (``--sweep``): KCS 3k, long-crested JONSWAP, N components on the random-perturbed
 (direct sums) and equal-wavenumber (phase recurrence) grids: ns per wet point and
-component, against the 4-FMA bound of an AVX2 core (``FMA_PER_SECOND``).
+component, against the bound of an AVX2 core (``FMA_PER_SECOND``) for two sweeps of one
+complex multiply-add (4 FMA) each: the elevation, then the pressure at the stretched height.
 
 One core; the kernel is called directly (no Python checks per call); median of --repeats
 calls at poses stepping along a 10 kn head-sea track.
@@ -62,9 +63,14 @@ def time_evaluation(hull, waves, draft, quadrature, repeats):
     from seasim.kernels.hull_force import HydrostaticFroudeKrylov, quadrature_code
     from seasim.kernels.wave_components import WaveComponents, pressure_model_code
 
-    fk = HydrostaticFroudeKrylov.prepare(hull)
-    w = WaveComponents.from_dict(waves.component_arrays())
+    from seasim.kernels.hull_force import order_vertices_by_height
+
     vertex = quadrature_code(quadrature) == VERTICES
+    if vertex:  # as the simulator's force model does: wave-sum blocks mostly all wet or all dry
+        fk = HydrostaticFroudeKrylov(*order_vertices_by_height(hull.vertices, hull.faces))
+    else:
+        fk = HydrostaticFroudeKrylov.prepare(hull)
+    w = WaveComponents.from_dict(waves.component_arrays())
     kernel = hydrostatic_froude_krylov_vertex_kernel if vertex else hydrostatic_froude_krylov_kernel
     extra = fk.vertex_work_arrays() if vertex else ()
     speed = 10 * 1852 / 3600
@@ -104,31 +110,32 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=200)
     ap.add_argument("--sweep", type=int, nargs="*", default=None, help="component counts of the sweep")
     args = ap.parse_args()
-    from seasim.forces.hydrostatics_froude_krylov import DEFAULT_QUADRATURE
+    from seasim.forces.hydrostatics_froude_krylov import DEFAULT_QUADRATURE, resolved_quadrature
 
     draft = float(load_hull("kcs", "3k").design_draft)
     mesh = peer_mesh()
     waves = peer_waves()
     print(f"peer case: KCS refined to {mesh.n_faces} triangles, {waves.n_components} components "
           f"(10 long-crested, 10 short-crested), draft {draft:g} m; xdyn 7.6 ms, target <= 0.76 ms")
-    for quad in dict.fromkeys((DEFAULT_QUADRATURE, "edge_midpoints", "vertices")):
+    default = resolved_quadrature(DEFAULT_QUADRATURE, mesh.n_faces)
+    for quad in ("edge_midpoints", "vertices"):
         med, pts = time_evaluation(mesh, waves, draft, quad, args.repeats)
-        tag = " (default)" if quad == DEFAULT_QUADRATURE else ""
+        tag = " (default)" if quad == default else ""
         print(f"  {quad:15s}{tag:10s} {1e3 * med:7.3f} ms per evaluation, {pts} wet points, "
               f"{7.6e-3 / med:5.1f} x faster than xdyn", flush=True)
     if args.sweep is None:
         return 0
     hull = load_hull("kcs", "3k").mesh
     sea = spectra.SeaState(systems=[spectra.WaveSystem(spectrum=spectra.Jonswap(hs=7.0, tp=13.0))])
-    print(f"sweep: KCS {hull.n_faces} triangles, long-crested; bound {4 / FMA_PER_SECOND * 1e9:.3f} ns per "
-          "point-component (4 FMA)")
+    print(f"sweep: KCS {hull.n_faces} triangles, long-crested; bound {8 / FMA_PER_SECOND * 1e9:.3f} ns per "
+          "point-component (two sweeps of 4 FMA: elevation, then pressure)")
     for n in args.sweep:
         for grid in ("random-perturbed", "equal-wavenumber"):
             w = spectra.realise(sea, n_components=n, seed=1, grid=grid)
             for quad in ("edge_midpoints", "vertices"):
                 med, pts = time_evaluation(hull, w, draft, quad, max(10, args.repeats // 10))
                 print(f"  {n:5d} {grid:16s} {quad:15s} {1e3 * med:8.3f} ms  {pts:5d} points  "
-                      f"{1e9 * med / (pts * n):6.3f} ns/point-component  bound {1e3 * pts * n * 4 / FMA_PER_SECOND:6.3f} ms",
+                      f"{1e9 * med / (pts * n):6.3f} ns/point-component  bound {1e3 * pts * n * 8 / FMA_PER_SECOND:6.3f} ms",
                       flush=True)
     return 0
 
