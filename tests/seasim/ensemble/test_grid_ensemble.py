@@ -9,10 +9,15 @@ averaged; the two means must agree within the 95 % interval of their difference,
 1.96 sqrt(se_1^2 + se_2^2) (a two-sample z test at 5 %, deterministic with these seeds).
 A grid that lost or misplaced energy near the roll response (or repeated its record,
 which shrinks the realisation-to-realisation spread) would fail.
-Run: ``pytest -m slow tests/seasim/ensemble/test_grid_ensemble.py -s`` (a few minutes).
+Measured (16 each): equal-wavenumber 1.535 deg rms roll, variance 7.18e-4 +- 0.82e-4 rad^2
+(standard error); random-perturbed 1.884 deg, 1.08e-3 +- 0.21e-3: 1.6 combined standard
+errors apart (the 95 % bound is 1.96), the random-perturbed spread 2.6 times larger.
+Run: ``pytest -m slow tests/seasim/ensemble/test_grid_ensemble.py -s`` (4-6 minutes);
+``SEASIM_GRID_ENSEMBLE_N=64`` for a sharper comparison (about four times as long).
 """
 
 import math
+import os
 import textwrap
 import time
 import warnings
@@ -45,7 +50,7 @@ dofs = ["heave", "roll", "pitch"]
 [forces.hydrostatics_froude_krylov]
 quadrature = "vertices"
 """
-N = 16
+N = int(os.environ.get("SEASIM_GRID_ENSEMBLE_N", "16"))  # realisations per grid (more: a sharper test)
 
 
 def _roll_variances(path):
