@@ -19,6 +19,7 @@ loading = "even-keel"
 kind = "irregular"
 seed = 3
 components = 20
+frequency_grid = "random-perturbed"   # the sea these tests' thresholds were set in
 [[sea.system]]
 spectrum = "jonswap"
 hs_m = 2.0
