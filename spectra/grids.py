@@ -60,8 +60,8 @@ class RepeatTimes:
     """Repeat times (s) and the spatial period (m) of one grid, worst over the systems.
 
     ``encounter_s``: what the ship sees (T_e above); ``fixed_point_s``: the same at U = 0;
-    ``spatial_m``: 2 pi / dk of one direction (inf for grids not uniform in k);
-    ``distance_m``: U x duration, the distance sailed (when a duration is given).
+    ``spatial_m``: 2 pi / dk of one direction (inf for grids not uniform in k), to set
+    against the distance sailed U x duration.
     """
 
     grid: str

@@ -89,12 +89,10 @@ def time_evaluation(hull, waves, draft, quadrature, repeats):
         t0 = time.perf_counter()
         call(t)
         times.append(time.perf_counter() - t0)
-    nv = fk.vertices.shape[0]
     z = fk.vertices[:, 2] - draft
     wet = z < 0.0
     cut = int(np.sum(wet[fk.edges[:, 0]] != wet[fk.edges[:, 1]]))
     points = int(wet.sum()) + cut if vertex else int(np.sum(wet[fk.edges[:, 0]] | wet[fk.edges[:, 1]])) + cut
-    del nv
     return float(np.median(times)), points
 
 

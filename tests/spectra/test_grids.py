@@ -139,8 +139,6 @@ def test_short_crested_equal_wavenumber_spectrum_and_directions():
     """Short-crested equal-wavenumber sea (8 directions): the Welch spectrum at a point
     matches the target in 6 equal-energy bands (10 %, as the long-crested check), and each
     direction holds 1/8 of the variance (within the bin-energy spread, 10 %)."""
-    from spectra.spectrum import Spectrum  # noqa: F401  (type of the system's spectrum)
-
     spec = Jonswap(hs=4.0, tp=10.0)
     sea = SeaState(systems=[WaveSystem(spectrum=spec, spreading=Cos2s(10.0))])
     r = realise(sea, n_components=2000, seed=2, grid="equal-wavenumber", n_directions=8)
