@@ -82,11 +82,15 @@ class GridChoice:
     reason: str
     fell_back: bool = False
     omega_max: float | None = None  # rad/s, to pass to spectra.realise (None: its default)
+    distance: float = 0.0  # m sailed in the run (the fastest speed x duration)
 
     def line(self) -> str:
         """One line of text for a report."""
+        space = "" if not math.isfinite(self.repeat.spatial_m) else (
+            f", spatial period {self.repeat.spatial_m:,.0f} m (sails {self.distance:,.0f} m)")
         return (f"{self.grid} grid, {self.n_components} components per system: encountered record "
-                f"repeats after {self.repeat.encounter_s:,.0f} s (run {self.duration:,.0f} s); {self.reason}")
+                f"repeats after {self.repeat.encounter_s:,.0f} s (run {self.duration:,.0f} s, at a fixed point "
+                f"{self.repeat.fixed_point_s:,.0f} s{space}); {self.reason}")
 
 
 def upper_frequency(sea_state, tail=UPPER_TAIL) -> float:
@@ -206,6 +210,7 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
     """
     kw = dict(n_directions=n_directions, omega_min=omega_min, omega_max=omega_max)
     d = float(duration)
+    dist = float(np.max(np.atleast_1d(speed))) * d
 
     def count(g):
         return int(n_components) if n_components is not None else component_count(sea_state, d, g, speed,
@@ -219,7 +224,8 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
         ok = rep.encounter_s >= d
         reason = "does not repeat within the run" if ok else (
             f"REPEATS within the run: raise components to {component_count(sea_state, d, grid, speed, heading, **kw)}")
-        return GridChoice(grid=grid, n_components=n, repeat=rep, duration=d, reason=reason, omega_max=omega_max)
+        return GridChoice(grid=grid, n_components=n, repeat=rep, duration=d, distance=dist, reason=reason,
+                          omega_max=omega_max)
     n_rp = component_count(sea_state, d, "random-perturbed", speed, heading, **kw)
     kw_ek = dict(kw)
     if omega_max is None:
@@ -228,7 +234,7 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
     n = int(n_components) if n_components is not None else n_ek
     rep = repeat_times(sea_state, n, "equal-wavenumber", speed, heading, **kw_ek)
     if rep.encounter_s >= d and n_ek <= MAX_COUNT_RATIO * n_rp and n <= MAX_COMPONENTS:
-        return GridChoice(grid="equal-wavenumber", n_components=n, repeat=rep, duration=d,
+        return GridChoice(grid="equal-wavenumber", n_components=n, repeat=rep, duration=d, distance=dist,
                           reason="does not repeat within the run (fast phase-recurrence sums)",
                           omega_max=kw_ek["omega_max"])
     if rep.encounter_s < d:
@@ -239,6 +245,6 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
                f"the random-perturbed grid's {n_rp}: no faster")
     n = int(n_components) if n_components is not None else n_rp
     rep = repeat_times(sea_state, n, "random-perturbed", speed, heading, **kw)
-    return GridChoice(grid="random-perturbed", n_components=n, repeat=rep, duration=d,
+    return GridChoice(grid="random-perturbed", n_components=n, repeat=rep, duration=d, distance=dist,
                       reason=f"fell back to the random-perturbed grid: {why}", fell_back=True,
                       omega_max=omega_max)
