@@ -45,8 +45,10 @@ _RANGE_THRESHOLD = 1e-4  # as spectra.realise: the default range is where S > 1e
 _DEFAULT_DIRECTIONS = 18
 _FINE = 4001
 # the equal-wavenumber grid is taken only while it needs at most this many times the
-# random-perturbed grid's components: its phase-recurrence sum is ~4-5 times cheaper per
-# component (tools/bench_froude_krylov.py), so beyond that it is no faster
+# random-perturbed grid's components: its phase-recurrence sums cost 0.7-1.1 ns per point
+# and component against 7-12 ns for the direct sums (tools/bench_peer.py --sweep), and
+# break even near 6 times the count (S175's spread sea: 28,406 recurrence components
+# 36.4 ms per force evaluation, 4,568 direct ones 38.0 ms), so 4 keeps a clear gain
 MAX_COUNT_RATIO = 4.0
 # equal-wavenumber grid chosen automatically: its upper frequency is where this share
 # of each system's variance lies above (Hs 0.25 % low); uniform steps in k crowd the
