@@ -3,17 +3,18 @@
 KCS 1k, heave-roll-pitch, 5 kn in a bow-quartering (120 deg) long-crested JONSWAP sea,
 Hs 3 m Tp 10 s, 300 s per realisation (dt 0.2 s, 20 s ramp), each grid with the
 component count of its own rule (``spectra.choose_grid``; neither record repeats within
-the run), 16 realisations each (seeds 0-15 through the ensemble runner, 2 workers), the
+the run), 40 realisations each (realisations 0-39 through the ensemble runner, 2 workers), the
 same vertex quadrature for both.  The per-realisation roll variance after 60 s is
 averaged; the two means must agree within the 95 % interval of their difference,
 1.96 sqrt(se_1^2 + se_2^2) (a two-sample z test at 5 %, deterministic with these seeds).
 A grid that lost or misplaced energy near the roll response (or repeated its record,
 which shrinks the realisation-to-realisation spread) would fail.
-Measured (16 each): equal-wavenumber 1.535 deg rms roll, variance 7.18e-4 +- 0.82e-4 rad^2
-(standard error); random-perturbed 1.884 deg, 1.08e-3 +- 0.21e-3: 1.6 combined standard
-errors apart (the 95 % bound is 1.96), the random-perturbed spread 2.6 times larger.
-Run: ``pytest -m slow tests/seasim/ensemble/test_grid_ensemble.py -s`` (4-6 minutes);
-``SEASIM_GRID_ENSEMBLE_N=64`` for a sharper comparison (about four times as long).
+Measured, 40 each: equal-wavenumber 1.840 deg rms roll, variance 1.031e-3 +- 0.14e-3 rad^2
+(standard error), random-perturbed 1.862 deg, 1.057e-3 +- 0.11e-3: 0.15 combined standard
+errors apart.  (With 16 each the equal-wavenumber mean was 7.2e-4 +- 0.8e-4, 1.6 standard
+errors below: the per-realisation roll variance is heavy-tailed, so fewer are not enough.)
+Run: ``pytest -m slow tests/seasim/ensemble/test_grid_ensemble.py -s`` (7 minutes on the
+loaded 2-core machine); ``SEASIM_GRID_ENSEMBLE_N=16`` for a quicker, weaker check.
 """
 
 import math
@@ -50,7 +51,7 @@ dofs = ["heave", "roll", "pitch"]
 [forces.hydrostatics_froude_krylov]
 quadrature = "vertices"
 """
-N = int(os.environ.get("SEASIM_GRID_ENSEMBLE_N", "16"))  # realisations per grid (more: a sharper test)
+N = int(os.environ.get("SEASIM_GRID_ENSEMBLE_N", "40"))  # realisations per grid (more: a sharper test)
 
 
 def _roll_variances(path):
