@@ -67,33 +67,51 @@ def realisation_of(scenario: Scenario, *, duration: float | None = None) -> spec
         return None
     if isinstance(state, spectra.RegularWave):
         return state.realisation(ramp_duration=sea.ramp_duration)
-    n_dir = sea.directions if any(s.spreading != "none" for s in sea.systems) else None
     duration = scenario.run.duration if duration is None else float(duration)
+    choice = grid_choice_of(scenario, duration=duration)
+    if choice.fell_back or choice.repeat.encounter_s < choice.duration:
+        warnings.warn(f"{scenario.source}: [sea] {choice.line()}", spectra.SpectrumWarning, stacklevel=2)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", spectra.SpectrumWarning)
-        wave = _realise(state, sea, n_dir, duration)
+        wave = spectra.realise(
+            state,
+            n_components=choice.n_components,
+            seed=sea.seed,
+            realisation=sea.realisation,
+            n_directions=_directions_of(sea),
+            rayleigh_amplitudes=sea.rayleigh_amplitudes,
+            grid=choice.grid,
+            omega_max=choice.omega_max,
+            ramp_duration=sea.ramp_duration,
+            duration=duration,
+        )
     for w in caught:
         text = str(w.message)
         if issubclass(w.category, spectra.SpectrumWarning):
             text = text.replace("raise n_components to at least", "raise [sea] components (per wave system) to "
                                 "at least")
-            text = f"{scenario.source}: [sea] components = {sea.components}: {text}"
+            text = f"{scenario.source}: [sea] components = {choice.n_components}: {text}"
         warnings.warn(text, w.category, stacklevel=2)
     return wave
 
 
-def _realise(state, sea: SeaSpec, n_dir, duration: float):
-    return spectra.realise(
-        state,
-        n_components=sea.components,
-        seed=sea.seed,
-        realisation=sea.realisation,
-        n_directions=n_dir,
-        rayleigh_amplitudes=sea.rayleigh_amplitudes,
-        grid=sea.frequency_grid,
-        ramp_duration=sea.ramp_duration,
-        duration=duration,
-    )
+def _directions_of(sea: SeaSpec):
+    return sea.directions if any(s.spreading != "none" for s in sea.systems) else None
+
+
+def grid_choice_of(scenario: Scenario, *, duration: float | None = None) -> spectra.GridChoice | None:
+    """The frequency grid and component count of an irregular sea (None otherwise): the
+    scenario's, or the ones ``spectra.choose_grid`` takes from the run length (``duration``,
+    default ``[run] duration_s``), speed and heading; ``.line()`` is the one-line account
+    ``seasim validate`` prints."""
+    sea = scenario.sea
+    state = sea_state_of(sea)
+    if not isinstance(state, spectra.SeaState):
+        return None
+    run = scenario.run
+    duration = run.duration if duration is None else float(duration)
+    return spectra.choose_grid(state, duration, run.speed, run.heading, grid=sea.frequency_grid,
+                               n_components=sea.components, n_directions=_directions_of(sea))
 
 
 def simulation_of(scenario: Scenario, ship=None, *, duration: float | None = None, calm: bool = False,
