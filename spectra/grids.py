@@ -202,8 +202,9 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
                 n_directions=None, omega_min=None, omega_max=None) -> GridChoice:
     """The grid and component count of a run of ``duration`` s at ``speed``, ``heading``.
 
-    The equal-wavenumber grid's upper frequency is, unless given, where ``UPPER_TAIL`` of the
-    variance lies above (``upper_frequency``; passed on in ``omega_max``).
+    The upper frequency of the equal-wavenumber grid, and of either grid when ``grid="auto"``,
+    is, unless given, where ``UPPER_TAIL`` of the variance lies above (``upper_frequency``;
+    passed on in ``omega_max``).
     ``grid="auto"``: the equal-wavenumber grid (the fast one) when its encountered record
     does not repeat within the run with ``n_components`` (or with the count of
     :func:`component_count` when None) and it needs at most ``MAX_COUNT_RATIO`` times the
@@ -228,10 +229,13 @@ def choose_grid(sea_state, duration, speed=0.0, heading=math.pi, *, grid="auto",
             f"REPEATS within the run: raise components to {component_count(sea_state, d, grid, speed, heading, **kw)}")
         return GridChoice(grid=grid, n_components=n, repeat=rep, duration=d, distance=dist, reason=reason,
                           omega_max=omega_max)
+    # both grids in the automatic choice stop where UPPER_TAIL of the variance lies above:
+    # the crowded short-wave tail sets the random-perturbed count too (d omega_e grows with
+    # omega at speed), and the ship does not respond to it
+    if omega_max is None:
+        kw["omega_max"] = omega_max = upper_frequency(sea_state)
     n_rp = component_count(sea_state, d, "random-perturbed", speed, heading, **kw)
     kw_ek = dict(kw)
-    if omega_max is None:
-        kw_ek["omega_max"] = upper_frequency(sea_state)
     n_ek = component_count(sea_state, d, "equal-wavenumber", speed, heading, **kw_ek)
     n = int(n_components) if n_components is not None else n_ek
     rep = repeat_times(sea_state, n, "equal-wavenumber", speed, heading, **kw_ek)
