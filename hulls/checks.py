@@ -15,7 +15,7 @@ import numpy as np
 from hulls.errors import HullInputError, MeshError
 from hulls.mesh import HullMesh
 
-__all__ = ["MeshReport", "check_mesh", "validate_mesh", "edge_counts", "boundary_edges"]
+__all__ = ["MeshReport", "check_mesh", "validate_mesh", "edge_counts", "boundary_edges", "misoriented_faces"]
 
 #: a face is degenerate when its area is below this fraction of L^2 (L = largest extent)
 DEGENERATE_AREA_FRACTION = 1e-12
@@ -40,6 +40,59 @@ def edge_counts(faces: np.ndarray):
     edges, counts = np.unique(und, axis=0, return_counts=True)
     _, dcounts = np.unique(directed, axis=0, return_counts=True)
     return edges, counts, int((dcounts - 1)[dcounts > 1].sum())
+
+
+def misoriented_faces(faces: np.ndarray) -> int:
+    """How many faces must be flipped to make the winding consistent.
+
+    Walks each connected patch (faces joined by manifold edges) from one face, giving
+    every neighbour the orientation that traverses the shared edge in the opposite
+    direction; in each patch the smaller of the two orientation classes is the count
+    of flipped faces (for a closed hull, which class points outward is then settled by
+    the sign of the volume).
+    """
+    f = np.asarray(faces, dtype=np.int64)
+    n = f.shape[0]
+    if n == 0:
+        return 0
+    directed = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+    owner = np.tile(np.arange(n), 3)
+    keep = directed[:, 0] != directed[:, 1]
+    directed, owner = directed[keep], owner[keep]
+    und = np.sort(directed, axis=1)
+    same_dir = directed[:, 0] == und[:, 0]
+    _, inv, counts = np.unique(und, axis=0, return_inverse=True, return_counts=True)
+    inv = inv.ravel()
+    manifold = counts[inv] == 2
+    order = np.argsort(inv[manifold], kind="stable")
+    e_owner = owner[manifold][order].reshape(-1, 2)
+    e_same = same_dir[manifold][order].reshape(-1, 2)
+    # two faces agree when they traverse the shared edge in opposite directions
+    flip_rel = e_same[:, 0] == e_same[:, 1]
+    neighbours: list[list[tuple[int, bool]]] = [[] for _ in range(n)]
+    for (a, b), rel in zip(e_owner.tolist(), flip_rel.tolist()):
+        neighbours[a].append((b, rel))
+        neighbours[b].append((a, rel))
+    orient = np.full(n, -1, dtype=np.int8)
+    total = 0
+    for start in range(n):
+        if orient[start] >= 0:
+            continue
+        orient[start] = 0
+        stack = [start]
+        ones = zeros = 0
+        while stack:
+            a = stack.pop()
+            if orient[a]:
+                ones += 1
+            else:
+                zeros += 1
+            for b, rel in neighbours[a]:
+                if orient[b] < 0:
+                    orient[b] = orient[a] ^ int(rel)
+                    stack.append(b)
+        total += min(ones, zeros)
+    return total
 
 
 def boundary_edges(mesh: HullMesh) -> np.ndarray:
@@ -148,8 +201,10 @@ def check_mesh(mesh: HullMesh, *, expect_closed: bool = True,
         msgs.append(f"{label}: {n_nonmanifold} non-manifold edges (shared by more than "
                     "two faces); run hulls.tools.repair(mesh) or fix the source geometry")
     if not winding_ok:
-        msgs.append(f"{label}: inconsistent winding: {n_dir_dup} edges are traversed in "
-                    "the same direction by two faces (some normals flipped); run "
+        n_flipped = misoriented_faces(mesh.faces)
+        msgs.append(f"{label}: inconsistent winding: {n_flipped} of {mesh.n_faces} faces are flipped "
+                    f"against their neighbours ({n_dir_dup} edges traversed in the same direction by "
+                    "two faces), so the volume and the pressure forces are wrong; run "
                     "hulls.tools.repair(mesh) to fix the winding")
     if expect_closed and watertight and winding_ok and not outward:
         msgs.append(f"{label}: normals point inward (signed volume {vol:.6g} m^3 < 0); "

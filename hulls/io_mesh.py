@@ -70,22 +70,52 @@ def load_mesh(path, *, name: str | None = None, scale: float = 1.0) -> HullMesh:
     return mesh.scaled(scale) if scale != 1.0 else mesh
 
 
+def _check_stl_bytes(path: Path, data: bytes) -> None:
+    """Refuse a file that is neither a binary STL (84 + 50 n bytes, n in the header)
+    nor an ASCII STL (text starting with 'solid'), before trimesh guesses at it."""
+    if len(data) >= 84:
+        n = int.from_bytes(data[80:84], "little")
+        if len(data) == 84 + 50 * n and n > 0:
+            return
+    head = data[:512].lstrip()
+    if head[:5].lower() == b"solid":
+        try:
+            data.decode("ascii")
+            return
+        except UnicodeDecodeError:
+            pass
+    n_header = int.from_bytes(data[80:84], "little") if len(data) >= 84 else None
+    raise HullFileError(
+        f"load_mesh: {path} is not an STL file: not binary STL ({len(data)} bytes, but a binary STL "
+        f"with the {n_header} triangles its header claims has 84 + 50 x {n_header} bytes) and not "
+        "ASCII STL (text starting with 'solid'); export the hull again as STL, OBJ or PLY.")
+
+
 def _read_trimesh(path: Path, suffix: str, gz: bool, label: str) -> HullMesh:
     import trimesh
 
     try:
-        if gz:
-            with gzip.open(path, "rb") as fh:
-                data = fh.read()
-            tm = trimesh.load(io.BytesIO(data), file_type=suffix[1:], force="mesh",
-                              process=True)
-        else:
-            tm = trimesh.load(str(path), force="mesh", process=True)
+        with (gzip.open(path, "rb") if gz else open(path, "rb")) as fh:
+            data = fh.read()
+    except (OSError, EOFError) as exc:
+        raise HullFileError(f"load_mesh: cannot read {path}: {exc}.") from None
+    if suffix == ".stl":
+        _check_stl_bytes(path, data)
+    try:
+        # process=False: trimesh would silently drop non-finite vertices and their faces
+        tm = trimesh.load(io.BytesIO(data), file_type=suffix[1:], force="mesh", process=False)
     except Exception as exc:  # trimesh raises many types for a bad file
         raise HullFileError(f"load_mesh: trimesh could not read {path}: {exc}. Check that "
                             f"the file is a valid {suffix[1:].upper()} mesh.") from exc
     if not hasattr(tm, "faces") or len(tm.faces) == 0:
         raise HullFileError(f"load_mesh: {path} contains no triangles.")
+    vertices = np.asarray(tm.vertices, dtype=float)
+    bad = ~np.all(np.isfinite(vertices), axis=1)
+    if bad.any():
+        n_faces = int(np.any(bad[np.asarray(tm.faces)], axis=1).sum())
+        raise HullFileError(f"load_mesh: {path} has {int(bad.sum())} vertex records with non-finite coordinates "
+                            f"(NaN or inf), used by {n_faces} faces; fix or re-export the geometry (they are "
+                            "not dropped: the hull would have holes).")
     tm.merge_vertices()
     return HullMesh.from_trimesh(tm, name=label, source=str(path))
 

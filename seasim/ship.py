@@ -109,8 +109,14 @@ def ship_from_spec(spec: ShipSpec, *, source: str = "<scenario>", rho: float = R
         hull_ref = str(path)
     try:
         hull = resolve_hull(hull_ref, spec.resolution)
-    except hulls.MeshError as exc:
+    except (hulls.MeshError, hulls.HullFileError) as exc:
         raise ScenarioError(source, [f"[ship] hull = {spec.hull!r}: {exc}"]) from None
+    if hull.resolution == "file":
+        # a library hull is checked when the library is built; a user's file is checked here,
+        # by the same checks for every command (units, closed, consistent outward winding)
+        report = hulls.check_mesh(hull.mesh)
+        if not report.ok:
+            raise ScenarioError(source, [f"[ship] hull = {spec.hull!r}: {m}" for m in report.messages])
 
     base = None
     sources: dict[str, str] = {}

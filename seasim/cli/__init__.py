@@ -5,6 +5,12 @@ Each sub-command lives in its own module of this package and exposes
 ``func(args) -> int``. Adding a command is adding a module name to
 ``_COMMAND_MODULES``. The commands are thin: they parse, call the library and
 print; the physics lives in the library.
+
+Errors: seasim's input errors (ValueError subclasses raised by seasim, hulls or spectra
+code, which name the field, the value and the fix) and operating-system errors on a
+named file (not found, not permitted, a folder where a file was expected) are printed
+as one line and exit 2.  Anything else, including a ValueError raised inside a
+third-party library, is a bug and keeps its traceback.
 """
 
 from __future__ import annotations
@@ -12,6 +18,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+from pathlib import Path
+
+_OWN_CODE = tuple(str(Path(__file__).resolve().parents[2] / name) for name in ("seasim", "hulls", "spectra"))
 
 _COMMAND_MODULES = [
     "seasim.cli.hull",
@@ -47,7 +56,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _raised_by_own_code(exc: BaseException) -> bool:
+    """Was ``exc`` raised in seasim, hulls or spectra code (not inside a third-party library)?"""
+    tb = exc.__traceback__
+    last = None
+    while tb is not None:
+        last = tb
+        tb = tb.tb_next
+    return last is not None and str(Path(last.tb_frame.f_code.co_filename).resolve()).startswith(_OWN_CODE)
+
+
+def user_error_message(exc: BaseException) -> str | None:
+    """The one-line message for an input or file error; None for anything that is a bug."""
+    if isinstance(exc, OSError) and getattr(exc, "filename", None) is not None:
+        return f"{exc.filename}: {exc.strerror or exc}"
+    if isinstance(exc, FileNotFoundError):
+        return str(exc)
+    if isinstance(exc, ValueError) and (type(exc).__module__.split(".")[0] in ("seasim", "hulls", "spectra")
+                                        or _raised_by_own_code(exc)):
+        return str(exc)
+    return None
+
+
+def _format_warning(message, category, filename, lineno, line=None) -> str:
+    """A warning as its message only (the user did not write the line that raised it)."""
+    return f"warning ({category.__name__}): {message}\n"
+
+
 def main(argv: list[str] | None = None) -> int:
+    import warnings
+
+    warnings.formatwarning = _format_warning
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
@@ -58,10 +97,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("seasim: interrupted", file=sys.stderr)
         return 130
-    except (ValueError, FileNotFoundError) as exc:
-        # Input errors (scenario, mesh, spectrum) are ValueError subclasses that
-        # already say what was received and how to fix it: print them plainly.
-        print(f"seasim {args.command}: error: {exc}", file=sys.stderr)
+    except (ValueError, OSError) as exc:
+        message = user_error_message(exc)
+        if message is None:
+            raise
+        print(f"seasim {args.command}: error: {message}", file=sys.stderr)
         return 2
 
 

@@ -1,11 +1,15 @@
 """``seasim validate SCENARIO``: check a scenario file completely, without running it.
 
 Reads the TOML (every misspelt key, missing field and bad value is reported at
-once), builds the ship (the hull from the library or a file, its loading
-condition, the hydrostatics at the draft: GM must be positive and match any
-stated gm_m) and the sea (the spectrum, its seeded realisation and the
-frequency grid's repeat period against the run's duration). Exits 0 when the
-scenario is valid, 2 when it is not.
+once), builds the ship (the hull from the library or a file; a file's mesh must be in
+metres, closed, consistently and outwardly wound, with finite coordinates; its loading
+condition, the hydrostatics at the draft: GM must be positive and match any stated
+gm_m), the sea (the spectrum, its seeded realisation and the frequency grid's repeat
+period against the run's duration) and then the simulation exactly as ``seasim run``
+does (force models and their settings, free DOFs, the calm-water equilibrium, and the
+time step against RK4's reach for the fastest mode: radiation poles, natural
+frequencies with added mass, encounter frequencies). Exits 0 when the scenario is
+valid, 2 when it is not.
 """
 
 from __future__ import annotations
@@ -24,14 +28,18 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from seasim.scenario import load_scenario
-    from seasim.scenario.build import realisation_of
+    from seasim.scenario.build import realisation_of, simulation_of
     from seasim.ship import ship_from_spec
+    from seasim.simulator.time_step import largest_safe_dt
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         scenario = load_scenario(args.scenario)
         ship = ship_from_spec(scenario.ship, source=str(args.scenario))
         wave = realisation_of(scenario)
+        # everything `seasim run` checks before it starts, by the same function
+        sim = simulation_of(scenario, ship=ship)
+    safe_dt, mode = largest_safe_dt(sim)
     run_spec = scenario.run
     report = {
         "scenario": str(args.scenario),
@@ -46,6 +54,9 @@ def run(args) -> int:
             "steps": int(round(run_spec.duration / run_spec.dt)),
             "dofs": list(run_spec.dofs),
             "initial_roll_deg": math.degrees(run_spec.initial_roll),
+            "forces": list(run_spec.forces),
+            "largest_safe_dt_s": safe_dt,
+            "dt_limited_by": mode.mode if mode is not None else "nothing",
         },
         "warnings": [str(w.message) for w in caught],
     }

@@ -21,8 +21,11 @@ cache.  The same loop text serves the reduced 1-DOF roll model (``loop_source_fo
 Every force is evaluated at every stage.  The loop records the state, and each
 force's load (at the recorded state: the first stage of the next step), every
 ``record_every`` steps.  Events end a run with a reason instead of a crash
-(``EVENT_*``): roll beyond ``roll_limit`` (capsize), a non-finite state, pitch beyond
-``rigid_body.PITCH_LIMIT`` (the Euler-angle kinematics are singular at 90 deg).
+(``EVENT_*``): roll beyond ``roll_limit`` (capsize), pitch beyond
+``rigid_body.PITCH_LIMIT`` (the Euler-angle kinematics are singular at 90 deg), and
+numerical divergence: a non-finite state, or one step that changes roll or pitch by
+more than ``angle_step_limit`` [rad].  Divergence is tested first, so a state thrown
+past the roll limit by a runaway step is never reported as a capsize.
 """
 
 from __future__ import annotations
@@ -31,15 +34,20 @@ EVENT_NONE = 0
 EVENT_CAPSIZE = 1
 EVENT_NON_FINITE = 2
 EVENT_PITCH_LIMIT = 3
-EVENT_NAMES = {EVENT_NONE: "completed", EVENT_CAPSIZE: "capsize", EVENT_NON_FINITE: "non_finite_state",
-               EVENT_PITCH_LIMIT: "pitch_limit"}
+EVENT_ANGLE_JUMP = 4
+EVENT_NAMES = {EVENT_NONE: "completed", EVENT_CAPSIZE: "capsize", EVENT_NON_FINITE: "numerical_divergence",
+               EVENT_PITCH_LIMIT: "pitch_limit", EVENT_ANGLE_JUMP: "numerical_divergence"}
 
 RK4_LOOP_SOURCE = '''
 @njit(cache=True)
-def check_event(state, roll_index, pitch_index, roll_limit):
+def check_event(state, roll_index, pitch_index, roll_limit, roll_before, pitch_before, angle_step_limit):
     for i in range(state.shape[0]):
         if not math.isfinite(state[i]):
             return 2
+    if roll_index >= 0 and abs(state[roll_index] - roll_before) > angle_step_limit:
+        return 4
+    if pitch_index >= 0 and abs(state[pitch_index] - pitch_before) > angle_step_limit:
+        return 4
     if roll_index >= 0 and abs(state[roll_index]) > roll_limit:
         return 1
     if pitch_index >= 0 and abs(state[pitch_index]) > PITCH_LIMIT:
@@ -49,7 +57,7 @@ def check_event(state, roll_index, pitch_index, roll_limit):
 
 @njit(cache=True)
 def rk4_run(system, t0, dt, n_steps, step_offset, record_every, record_final, state,
-            roll_index, pitch_index, roll_limit, loads, times_out, states_out, loads_out):
+            roll_index, pitch_index, roll_limit, angle_step_limit, loads, times_out, states_out, loads_out):
     """March state (overwritten) n_steps of dt [s] from t0 [s]; records (time, state, loads)
     at global steps (step_offset + i) that are multiples of record_every, and after the last
     step if record_final.  On an event the offending state is the last record and the loop
@@ -79,9 +87,12 @@ def rk4_run(system, t0, dt, n_steps, step_offset, record_every, record_final, st
         for j in range(n_state):
             tmp[j] = state[j] + dt * k3[j]
         derivative(t + dt, tmp, system, loads, k4)
+        roll_before = state[roll_index] if roll_index >= 0 else 0.0
+        pitch_before = state[pitch_index] if pitch_index >= 0 else 0.0
         for j in range(n_state):
             state[j] += dt * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]) / 6.0
-        event = check_event(state, roll_index, pitch_index, roll_limit)
+        event = check_event(state, roll_index, pitch_index, roll_limit, roll_before, pitch_before,
+                            angle_step_limit)
         if event != 0:
             times_out[n_rec] = t + dt
             states_out[n_rec, :] = state

@@ -22,6 +22,7 @@ from seasim.scenario import tables
 from seasim.scenario.schema import Problems, ScenarioError, check_table
 
 KNOT = 1852.0 / 3600.0  # m/s per knot
+MAX_SCENARIO_BYTES = 10_000_000  # a scenario is a short text file; a table spectrum fits easily
 
 
 class ScenarioWarning(UserWarning):
@@ -125,11 +126,23 @@ def load_scenario(path: str | Path) -> Scenario:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"scenario file not found: {path}")
+    if path.stat().st_size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(str(path), [f"the file is {path.stat().st_size:,} bytes: a scenario is a short text "
+                                        f"file (at most {MAX_SCENARIO_BYTES:,} bytes); check the file name"])
+    raw = path.read_bytes()
     try:
-        with path.open("rb") as fh:
-            data = tomllib.load(fh)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        raise ScenarioError(str(path), [f"not UTF-8 text: byte 0x{raw[exc.start]:02x} on line {line} cannot be "
+                                        "decoded; save the file as UTF-8 (TOML files are UTF-8)"]) from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(str(path), [f"not valid TOML: {exc}"]) from None
+    except RecursionError:
+        raise ScenarioError(str(path), ["not a usable TOML file: arrays or tables are nested too deeply to read; "
+                                        "a scenario needs at most a few levels"]) from None
     return parse_scenario(data, source=str(path), base_dir=path.parent)
 
 

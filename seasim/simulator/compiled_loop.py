@@ -43,10 +43,13 @@ def cache_directory() -> Path:
     return Path(root) if root else Path.home() / ".cache" / "seasim" / "loops"
 
 
+def _module_name(source: str) -> str:
+    return f"seasim_loop_{hashlib.sha256((_CALLEES + source).encode()).hexdigest()[:16]}"
+
+
 def load_generated_module(source: str):
     """Write (if needed) and import the module with this source text."""
-    digest = hashlib.sha256((_CALLEES + source).encode()).hexdigest()[:16]
-    name = f"seasim_loop_{digest}"
+    name = _module_name(source)
     if name in _loaded:
         return _loaded[name]
     directory = cache_directory()
@@ -62,6 +65,18 @@ def load_generated_module(source: str):
     spec.loader.exec_module(module)
     _loaded[name] = module
     return module
+
+
+def loop_is_compiled(sim) -> bool:
+    """Is the time loop of this prepared simulation already compiled (in this process or in
+    numba's cache on disk)?  False means the first chunk will compile it (minutes)."""
+    source = six_dof_loop_source([f.kernel for f in sim.forces],
+                                 {i: f.post_kernel for i, f in enumerate(sim.forces) if f.post_kernel is not None})
+    name = _module_name(source)
+    module = _loaded.get(name)
+    if module is not None and module.rk4_run.signatures:
+        return True
+    return any((cache_directory() / "__pycache__").glob(f"{name}.rk4_run-*.nbi"))
 
 
 def compiled_loop(kernels, post_kernels=None):

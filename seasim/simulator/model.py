@@ -95,6 +95,12 @@ def _check_dofs(dofs) -> np.ndarray:
     bad = [d for d in dofs if d not in DOF_NAMES]
     if bad:
         raise SimulationSetupError(f"dofs: got {bad}, expected names among {list(DOF_NAMES)}")
+    if not dofs:
+        raise SimulationSetupError(f"dofs: got [], expected at least one free DOF among {list(DOF_NAMES)} "
+                                   "(e.g. [\"heave\", \"roll\", \"pitch\"])")
+    repeated = sorted({d for d in dofs if dofs.count(d) > 1})
+    if repeated:
+        raise SimulationSetupError(f"dofs: {repeated} listed more than once in {list(dofs)}; list each DOF once")
     return np.array([d in dofs for d in DOF_NAMES])
 
 
@@ -150,7 +156,7 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
                      speed: float = 0.0, heading: float = math.pi, dt: float = 0.05, duration: float = 600.0,
                      initial_roll: float = 0.0, initial_state=None, record_every: int = 1,
                      roll_limit: float = DEFAULT_CAPSIZE_ROLL,
-                     pressure_model: str = "wheeler_stretching") -> Simulation:
+                     pressure_model: str = "wheeler_stretching", check_dt: bool = True) -> Simulation:
     """Prepare a run of ``ship`` (a ShipCondition; or give ``context``) in ``waves``
     (a spectra realisation, a component dict, WaveComponents or None for calm water).
 
@@ -158,7 +164,8 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     dofs: free DOF names (others fixed at their initial body velocity); speed U [m/s];
     heading mu [rad] (pi: head seas); dt, duration [s]; initial_roll [rad] added to the
     equilibrium; initial_state (12,) replaces the equilibrium; record_every [steps];
-    roll_limit [rad] stops the run as a capsize.
+    roll_limit [rad] stops the run as a capsize; check_dt: refuse a dt beyond RK4's reach
+    for the fastest mode (``seasim.simulator.time_step``; False only to study divergence).
     """
     if context is None:
         if ship is None:
@@ -169,6 +176,14 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
             raise SimulationSetupError(f"{name}: got {value!r}, expected a positive finite number (SI: s or rad)")
     if int(record_every) < 1:
         raise SimulationSetupError(f"record_every: got {record_every!r}, expected an integer >= 1 (steps)")
+    n_steps = int(round(duration / dt))
+    if n_steps < 1:
+        raise SimulationSetupError(f"duration: got {duration!r} s, shorter than one time step dt = {dt!r} s; "
+                                   "give a duration of at least dt")
+    if int(record_every) > n_steps:
+        raise SimulationSetupError(f"record_every: got {record_every!r} steps, more than the run's {n_steps} steps "
+                                   f"(duration {duration!r} s / dt {dt!r} s): only the first state would be "
+                                   f"recorded; set record_every <= {n_steps}")
     force_settings = dict(force_settings or {})
     unknown = sorted(set(force_settings) - set(forces))
     if unknown:
@@ -219,8 +234,7 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     extra = [m.initial_extra_state if m.initial_extra_state is not None else np.zeros(m.n_extra_states)
              for m in models]
     state0 = np.concatenate([rigid] + extra) if extra else rigid.copy()
-    n_steps = int(round(duration / dt))
-    return Simulation(forces=models, mass=context.mass, inertia=np.ascontiguousarray(context.inertia),
+    sim = Simulation(forces=models, mass=context.mass, inertia=np.ascontiguousarray(context.inertia),
                       cg_body=context.cg_body, mass_matrix=m_rb + added, free=free,
                       initial_state=np.ascontiguousarray(state0), dt=float(dt), n_steps=n_steps,
                       record_every=int(record_every), roll_limit=float(roll_limit), context=context,
@@ -229,6 +243,11 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
                                 "heading_rad": float(heading), "dt_s": float(dt), "duration_s": float(duration),
                                 "initial_roll_rad": float(initial_roll), "record_every": int(record_every),
                                 "roll_limit_rad": float(roll_limit), "pressure_model": pressure_model})
+    if check_dt:
+        from seasim.simulator.time_step import check_time_step
+
+        check_time_step(sim)
+    return sim
 
 
 __all__ = ["DEFAULT_FORCES", "DOF_NAMES", "Simulation", "SimulationSetupError", "body_origin_pose",

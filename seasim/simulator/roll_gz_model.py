@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from seasim.kernels.integrator import EVENT_NAMES
+from seasim.simulator.time_step import ANGLE_STEP_LIMIT
 from seasim.simulator.compiled_loop import compiled_loop_for
 
 
@@ -102,6 +103,7 @@ def simulate_roll_gz(*, phi_grid, crest_grid, gz_table, wavelength: float, gm: f
     loads_out = np.empty((n + 2, 0, 6))
     loop = compiled_loop_for(roll_gz_derivative)
     steps, recs, event = loop.rk4_run(system, 0.0, float(dt), n, 0, 1, True, state, 0, -1, float(roll_limit),
+                                      ANGLE_STEP_LIMIT,
                                       np.zeros((0, 6)), times, states, loads_out)
     return RollRecord(time=times[:recs].copy(), roll=states[:recs, 0].copy(), roll_rate=states[:recs, 1].copy(),
                       event=EVENT_NAMES[event])

@@ -1,24 +1,33 @@
 """Run a prepared simulation in compiled chunks; events end it with a reason.
 
-``run_simulation(sim)`` calls the compiled RK4 loop (``seasim.kernels.integrator``)
-``chunk_steps`` steps at a time, so that a progress callback can be updated and
-Ctrl-C (KeyboardInterrupt between chunks) stops cleanly: what was computed is kept
-and the result is marked ``interrupted``.  The result holds the recorded times,
-states and per-force body-axis loads, and converts to an ``xarray.Dataset``
-(``seasim.results``).
+``run_simulation(sim)`` calls the compiled RK4 loop (``seasim.kernels.integrator``) in
+chunks of about ``chunk_seconds`` of wall time (the chunk length in steps follows the
+measured speed), so that a progress callback is updated and a stop request is honoured
+within about that time: ``stop`` (an object with a ``requested`` flag, e.g.
+``seasim.simulator.interrupt.StopOnInterrupt``) or, without one, a KeyboardInterrupt
+between chunks.  What was computed is kept and the result is marked ``interrupted``.
+
+Events: capsize (roll past the limit on a smooth path), pitch_limit, and
+numerical_divergence (a non-finite state, or one step changing roll or pitch by more
+than ``seasim.simulator.time_step.ANGLE_STEP_LIMIT``), each with a message.  The result
+holds the recorded times, states and per-force body-axis loads, and converts to an
+``xarray.Dataset`` (``seasim.results``).
 """
 
 from __future__ import annotations
 
+import math
 import time as _time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from seasim.kernels.integrator import EVENT_NAMES, EVENT_NONE
+from seasim.kernels.integrator import (EVENT_ANGLE_JUMP, EVENT_CAPSIZE, EVENT_NAMES, EVENT_NON_FINITE,
+                                      EVENT_NONE, EVENT_PITCH_LIMIT)
 from seasim.simulator.compiled_loop import compiled_loop
 from seasim.simulator.deck_edge import deck_edge_immersion
 from seasim.simulator.model import Simulation
+from seasim.simulator.time_step import ANGLE_STEP_LIMIT
 
 
 @dataclass
@@ -39,6 +48,12 @@ class SimulationResult:
     steps_done: int = 0
     deck_edge_immersion: np.ndarray | None = None  # (n,) m, > 0: deck edge under the incident surface
     wave_elevation_at_cg: np.ndarray | None = None  # (n,) m
+    message: str = ""  # what ended the run, in words
+
+    @property
+    def diverged(self) -> bool:
+        """Did the run end in numerical divergence (not a physical outcome)?"""
+        return self.event == "numerical_divergence"
 
     @property
     def deck_edge_immersed(self) -> bool:
@@ -60,9 +75,36 @@ def _system(sim: Simulation):
             np.ascontiguousarray(sim.inverse_mass), np.zeros((3, 3)), np.zeros(6))
 
 
-def run_simulation(sim: Simulation, *, chunk_steps: int = 2000, progress=None) -> SimulationResult:
-    """March ``sim`` to its duration (or an event).  progress(steps_done, n_steps) is called
-    after each chunk.  Returns a ``SimulationResult``."""
+def _event_message(event: int, sim: Simulation, time: float, before: np.ndarray | None, after: np.ndarray) -> str:
+    names = sim.state_names
+    if event == EVENT_NON_FINITE:
+        bad = [names[i] for i in np.flatnonzero(~np.isfinite(after))]
+        return (f"numerical divergence at t = {time:.6g} s: non-finite state ({', '.join(bad[:6])}); a force or "
+                f"the integration blew up, not a physical outcome; reduce dt (now {sim.dt:g} s)")
+    if event == EVENT_ANGLE_JUMP and before is None:
+        return (f"numerical divergence at t = {time:.6g} s: roll or pitch changed by more than "
+                f"{math.degrees(ANGLE_STEP_LIMIT):g} deg in one step of {sim.dt:g} s; not a capsize: reduce dt or "
+                "check the force models")
+    if event == EVENT_ANGLE_JUMP:
+        jumps = {n: abs(math.degrees(after[i] - before[i])) for n, i in (("roll", 3), ("pitch", 4))}
+        which = max(jumps, key=jumps.get)
+        return (f"numerical divergence at t = {time:.6g} s: {which} changed by {jumps[which]:.3g} deg in one step "
+                f"of {sim.dt:g} s (limit {math.degrees(ANGLE_STEP_LIMIT):g} deg per step); not a capsize: "
+                "reduce dt or check the force models")
+    if event == EVENT_CAPSIZE:
+        return (f"capsize at t = {time:.6g} s: roll {math.degrees(after[3]):.4g} deg passed the limit "
+                f"{math.degrees(sim.roll_limit):g} deg")
+    if event == EVENT_PITCH_LIMIT:
+        return f"pitch {math.degrees(after[4]):.4g} deg at t = {time:.6g} s: near 90 deg the Euler angles are singular"
+    return ""
+
+
+def run_simulation(sim: Simulation, *, chunk_steps: int | None = None, chunk_seconds: float = 0.25,
+                   progress=None, stop=None) -> SimulationResult:
+    """March ``sim`` to its duration (or an event).  Chunks last about ``chunk_seconds`` of
+    wall time (at most ``chunk_steps`` steps if given); progress(steps_done, n_steps) is
+    called after each; ``stop.requested`` true ends the run as interrupted.  Returns a
+    ``SimulationResult``."""
     system = _system(sim)
     loop = compiled_loop([f.kernel for f in sim.forces],
                          {i: f.post_kernel for i, f in enumerate(sim.forces) if f.post_kernel is not None})
@@ -77,16 +119,26 @@ def run_simulation(sim: Simulation, *, chunk_steps: int = 2000, progress=None) -
     done = 0
     event = EVENT_NONE
     interrupted = False
+    before = state.copy()
+    cap = int(chunk_steps) if chunk_steps else sim.n_steps
+    n_next = max(1, min(cap, 8))  # a short first chunk measures the speed (and compiles the loop)
     started = _time.perf_counter()
     try:
         while done < sim.n_steps:
-            n = min(int(chunk_steps), sim.n_steps - done)
+            if stop is not None and stop.requested:
+                interrupted = True
+                break
+            n = min(n_next, sim.n_steps - done)
             last = done + n == sim.n_steps
+            tic = _time.perf_counter()
+            before[:] = state
             steps, recs, event = loop.rk4_run(system, done * sim.dt, sim.dt, n, done, sim.record_every, last,
-                                              state, 3, 4, sim.roll_limit, loads, times[n_rec:],
-                                              states[n_rec:], loads_out[n_rec:])
+                                              state, 3, 4, sim.roll_limit, ANGLE_STEP_LIMIT, loads,
+                                              times[n_rec:], states[n_rec:], loads_out[n_rec:])
             done += steps
             n_rec += recs
+            per_step = (_time.perf_counter() - tic) / max(steps, 1)
+            n_next = max(1, min(cap, int(chunk_seconds / per_step) if per_step > 0 else cap, 2 * n + 8))
             if progress is not None:
                 progress(done, sim.n_steps)
             if event != EVENT_NONE:
@@ -94,6 +146,13 @@ def run_simulation(sim: Simulation, *, chunk_steps: int = 2000, progress=None) -
     except KeyboardInterrupt:
         interrupted = True
     event_name = EVENT_NAMES[event] if not interrupted else "interrupted"
+    message = ""
+    if event != EVENT_NONE and n_rec:
+        # the state before the event step is the previous record when every step is recorded
+        prev = states[n_rec - 2] if n_rec >= 2 and sim.record_every == 1 else (before if steps == 1 else None)
+        message = _event_message(event, sim, float(times[n_rec - 1]), prev, states[n_rec - 1])
+    elif interrupted:
+        message = f"interrupted at t = {done * sim.dt:.6g} s of {sim.n_steps * sim.dt:.6g} s"
     wall = _time.perf_counter() - started
     ctx = sim.context
     ok = np.all(np.isfinite(states[:n_rec]), axis=1)
@@ -108,4 +167,4 @@ def run_simulation(sim: Simulation, *, chunk_steps: int = 2000, progress=None) -
                             event_time=float(times[n_rec - 1]) if event != EVENT_NONE and n_rec else None,
                             interrupted=interrupted, simulation=sim,
                             wall_time=wall, steps_done=done, deck_edge_immersion=immersion,
-                            wave_elevation_at_cg=zeta_g)
+                            wave_elevation_at_cg=zeta_g, message=message)
