@@ -35,7 +35,7 @@ def register(subparsers) -> None:
     p.add_argument("--plot", metavar="DIR", help="write time-history plots (PNG) into DIR")
     p.add_argument("--duration", type=float, metavar="S", help="simulated time, s (overrides [run] duration_s)")
     p.add_argument("--chunk-steps", type=int, default=None,
-                   help="at most this many time steps per compiled chunk (default: chunks of about 0.25 s)")
+                   help="time steps per compiled chunk (default: chunks of about 0.25 s of wall time)")
     p.add_argument("--overwrite", action="store_true", help="replace an existing result file at the default path")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rrd", metavar="FILE.rrd", help="also write a Rerun recording (default with [outputs] rrd = true: "
@@ -92,7 +92,7 @@ def run_command(args: argparse.Namespace) -> int:
     name = Path(args.scenario).stem
     defaults = _default_outputs(scenario, name)
     output = Path(args.output) if args.output else defaults["h5"]
-    check_output_file(output, "-o/--output", overwrite=bool(args.output) or args.overwrite)
+    check_output_file(output, "-o", overwrite=bool(args.output) or args.overwrite)
     rrd = Path(args.rrd) if args.rrd else (defaults["rrd"] if scenario.outputs.rrd else None)
     mcap = Path(args.mcap) if args.mcap else (defaults["mcap"] if scenario.outputs.mcap else None)
     for path, option in ((rrd, "--rrd"), (mcap, "--mcap")):
@@ -107,14 +107,14 @@ def run_command(args: argparse.Namespace) -> int:
               "load it from the cache", file=sys.stderr, flush=True)
     bar = None
     progress = None
-    if not args.no_progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=sim.n_steps, unit="step", desc=name)
-
-        def progress(done, total):
-            bar.update(done - bar.n)
     with StopOnInterrupt() as stop:
+        if not args.no_progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=sim.n_steps, unit="step", desc=name)
+
+            def progress(done, total):
+                bar.update(done - bar.n)
         try:
             result = run_simulation(sim, chunk_steps=args.chunk_steps, progress=progress, stop=stop)
         finally:

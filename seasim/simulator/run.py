@@ -102,7 +102,7 @@ def _event_message(event: int, sim: Simulation, time: float, before: np.ndarray 
 def run_simulation(sim: Simulation, *, chunk_steps: int | None = None, chunk_seconds: float = 0.25,
                    progress=None, stop=None) -> SimulationResult:
     """March ``sim`` to its duration (or an event).  Chunks last about ``chunk_seconds`` of
-    wall time (at most ``chunk_steps`` steps if given); progress(steps_done, n_steps) is
+    wall time (or exactly ``chunk_steps`` steps if given); progress(steps_done, n_steps) is
     called after each; ``stop.requested`` true ends the run as interrupted.  Returns a
     ``SimulationResult``."""
     system = _system(sim)
@@ -120,8 +120,8 @@ def run_simulation(sim: Simulation, *, chunk_steps: int | None = None, chunk_sec
     event = EVENT_NONE
     interrupted = False
     before = state.copy()
-    cap = int(chunk_steps) if chunk_steps else sim.n_steps
-    n_next = max(1, min(cap, 8))  # a short first chunk measures the speed (and compiles the loop)
+    fixed = int(chunk_steps) if chunk_steps else 0
+    n_next = fixed or 8  # a short first chunk measures the speed (and compiles the loop)
     started = _time.perf_counter()
     try:
         while done < sim.n_steps:
@@ -137,8 +137,9 @@ def run_simulation(sim: Simulation, *, chunk_steps: int | None = None, chunk_sec
                                               times[n_rec:], states[n_rec:], loads_out[n_rec:])
             done += steps
             n_rec += recs
-            per_step = (_time.perf_counter() - tic) / max(steps, 1)
-            n_next = max(1, min(cap, int(chunk_seconds / per_step) if per_step > 0 else cap, 2 * n + 8))
+            if not fixed:
+                per_step = (_time.perf_counter() - tic) / max(steps, 1)
+                n_next = max(1, min(int(chunk_seconds / per_step) if per_step > 0 else 2 * n + 8, 2 * n + 8))
             if progress is not None:
                 progress(done, sim.n_steps)
             if event != EVENT_NONE:
