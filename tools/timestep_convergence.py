@@ -46,25 +46,29 @@ def main() -> None:
         t0 = time.perf_counter()
         res = run_simulation(sim)
         wall = time.perf_counter() - t0
-        records[dt] = res
-        print(f"dt {dt:g} s: {res.steps_done} steps, event {res.event}, wall {wall:.1f} s")
+        records[dt] = (res.time, res.states[:, :6])
+        print(f"dt {dt:g} s: {res.steps_done} steps, event {res.event}, wall {wall:.1f} s", flush=True)
+        if len(records) > 1:
+            _compare(records)
+
+
+def _compare(records) -> None:
+    """Each run against the finest so far, at the coarsest run's recorded times."""
     dts = sorted(records)
-    fine = records[dts[0]]
-    coarse_dt = dts[-1]
-    t_common = records[coarse_dt].time
-    print(f"\nreference dt {dts[0]:g} s; compared at the {t_common.size} times of dt {coarse_dt:g} s")
+    t_fine, s_fine = records[dts[0]]
+    t_common = records[dts[-1]][0]
+    print(f"  reference dt {dts[0]:g} s; compared at the {t_common.size} times of dt {dts[-1]:g} s")
     cols = (("roll", 3, math.degrees(1), "deg"), ("pitch", 4, math.degrees(1), "deg"), ("heave", 2, 1.0, "m"))
     for dt in dts[1:]:
-        res = records[dt]
+        t, s = records[dt]
         parts = []
         for name, i, scale, unit in cols:
-            f = np.interp(t_common, fine.time, fine.states[:, i])
-            c = np.interp(t_common, res.time, res.states[:, i])
+            f = np.interp(t_common, t_fine, s_fine[:, i])
+            c = np.interp(t_common, t, s[:, i])
             err = float(np.max(np.abs(c - f))) * scale
-            std = float(np.std(fine.states[:, i])) * scale
-            parts.append(f"{name} max|d| {err:.3g} {unit} ({err / std:.2%} of std {std:.3g})")
-        print(f"dt {dt:g} s: " + "; ".join(parts))
-
+            std = float(np.std(s_fine[:, i] - s_fine[:, i].mean())) * scale
+            parts.append(f"{name} max|d| {err:.3g} {unit} ({err / std:.3%} of std {std:.3g})")
+        print(f"  dt {dt:g} s: " + "; ".join(parts), flush=True)
 
 if __name__ == "__main__":
     main()

@@ -4,7 +4,8 @@
 the missing parent folders, try to create (and remove) a file there, and raise
 :class:`OutputPathError` (a ValueError naming the option, the path, the problem and the
 fix) when the path is a directory, sits under a file, cannot be written, or (with
-``overwrite=False``) already holds a result.
+``overwrite=False``) already holds a result.  ``default_output_path`` is the one rule
+for default output paths of every command.
 """
 
 from __future__ import annotations
@@ -12,6 +13,13 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+
+
+def default_output_path(scenario, filename: str) -> Path:
+    """Where a command writes ``filename`` by default: the scenario's ``[outputs] directory``
+    taken relative to the working directory (as every shell tool does), not to the scenario's
+    folder."""
+    return Path(scenario.outputs.directory) / filename
 
 
 class OutputPathError(ValueError):

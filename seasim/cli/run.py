@@ -70,8 +70,9 @@ def _plot(ds, directory: Path, name: str) -> list[Path]:
 
 
 def _default_outputs(scenario, name: str) -> dict:
-    directory = Path(scenario.outputs.directory)
-    return {"h5": directory / f"{name}.h5", "rrd": directory / f"{name}.rrd", "mcap": directory / f"{name}.mcap"}
+    from seasim.cli.output_paths import default_output_path
+
+    return {suffix: default_output_path(scenario, f"{name}.{suffix}") for suffix in ("h5", "rrd", "mcap")}
 
 
 def run_command(args: argparse.Namespace) -> int:

@@ -86,6 +86,12 @@ def simulation_of(scenario: Scenario, ship=None, *, duration: float | None = Non
     from seasim.simulator import build_simulation
 
     ship = ship if ship is not None else ship_from_spec(scenario.ship, source=scenario.source)
+    if not calm and scenario.sea.kind != "calm" and not scenario.sea.depth > ship.draft:
+        from seasim.scenario.schema import ScenarioError
+
+        raise ScenarioError(scenario.source, [f"[sea] depth_m = {scenario.sea.depth:g} m is not deeper than the "
+                                              f"ship's draft {ship.draft:g} m: the ship would be aground; give the "
+                                              "water depth in metres (inf = deep water)"])
     run = scenario.run
     settings = {k: dict(v) for k, v in scenario.force_settings.items()}
     for table in settings.values():

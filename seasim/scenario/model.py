@@ -22,6 +22,7 @@ from seasim.scenario import tables
 from seasim.scenario.schema import Problems, ScenarioError, check_table
 
 KNOT = 1852.0 / 3600.0  # m/s per knot
+MAX_SEED = 2 ** 63 - 1  # seeds and realisation indices are stored as 64-bit integers
 MAX_SCENARIO_BYTES = 10_000_000  # a scenario is a short text file; a table spectrum fits easily
 
 
@@ -163,6 +164,11 @@ def parse_scenario(data: dict[str, Any], *, source: str = "<scenario>", base_dir
     systems = _check_systems(sea, p) if sea else []
     _check_sea_kind(sea, systems, p)
     _check_ship(ship, data.get("ship", {}), p)
+    for key in ("seed", "realisation"):
+        value = sea.get(key) if isinstance(sea, dict) else None
+        if isinstance(value, int) and value > MAX_SEED:
+            p.append(f"[sea] {key} = {value}: larger than 2^63 - 1 = {MAX_SEED}, which the result file "
+                     f"cannot store; use a smaller {key}")
     problems.raise_if_any()
 
     ship_spec = ShipSpec(
@@ -387,6 +393,9 @@ def _warn_doubtful(sea: SeaSpec, run: RunSpec, source: str) -> None:
         warnings.warn(f"{source}: [run] dt_s = {run.dt} is larger than T/20 = {min(periods) / 20:.3f} s for the "
                       "shortest period given; reduce dt_s for an accurate RK4 solution", ScenarioWarning,
                       stacklevel=3)
+    if sea.ramp_duration > run.duration:
+        warnings.warn(f"{source}: [sea] ramp_s = {sea.ramp_duration:g} s is longer than [run] duration_s = "
+                      f"{run.duration:g} s: the waves never reach their full height", ScenarioWarning, stacklevel=3)
     if run.duration / run.dt > 5e7:
         raise ScenarioError(source, [f"[run] duration_s / dt_s = {run.duration / run.dt:.3g} steps: too many; "
                                      "shorten the run or increase dt_s"])

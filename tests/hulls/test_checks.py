@@ -51,7 +51,7 @@ def test_some_normals_flipped_detected(hull):
     assert not r.winding_consistent
     # every flipped face that has all its neighbours unflipped reverses its 3 edges
     assert r.n_inconsistent_edges == 9
-    assert any("inconsistent winding: 9 edges" in m for m in r.messages)
+    assert any("inconsistent winding: 3 of" in m and "(9 edges traversed" in m for m in r.messages)
 
 
 def test_millimetre_hull_flagged_with_the_fix():

@@ -127,3 +127,33 @@ def test_warnings_print_their_message_only():
 
     text = _format_warning(UserWarning("raise components"), UserWarning, "/x/y.py", 12, "warnings.warn(...)")
     assert text == "warning (UserWarning): raise components\n"
+
+
+IRREGULAR = """
+[ship]
+hull = "box"
+resolution = "1k"
+loading = "even-keel"
+[sea]
+kind = "irregular"
+{sea}
+[[sea.system]]
+spectrum = "jonswap"
+hs_m = 3.0
+tp_s = 10.0
+[run]
+duration_s = 1.0
+dt_s = 0.05
+"""
+
+
+@pytest.mark.parametrize("sea, match", [
+    ("seed = 100000000000000000000000", "larger than 2^63 - 1"),  # h5py cannot store it: refused before the run
+    ("depth_m = 0.001", "is not deeper than the ship's draft 6 m"),
+])
+def test_sea_settings_the_run_cannot_use(tmp_path, capsys, sea, match):
+    path = tmp_path / "sea.toml"
+    path.write_text(IRREGULAR.format(sea=sea))
+    for code, err in _both(path, capsys):
+        assert code == 2 and match in err, err
+    assert not list(tmp_path.glob("*.h5"))
