@@ -21,8 +21,9 @@ import math
 import sys
 from pathlib import Path
 
-#: measured: the first compile of a 3-DOF loop with the default forces, 2-core machine under load
-COMPILE_ESTIMATE = "2 min"
+#: the first compile of the time loop: 147 s for the default forces, 3 DOF, on a loaded 2-core
+#: machine (tools/first_run_compile_time.py with fresh cache folders); less on a quiet one
+COMPILE_ESTIMATE = "1-3 min on a 2-core machine"
 
 
 def register(subparsers) -> None:
