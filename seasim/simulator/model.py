@@ -39,22 +39,31 @@ class TimeStepWarning(UserWarning):
     """The time step is coarse for the encounter period of the main wave components."""
 
 
+#: dt above T_e / this warns.  RK4's error in the response grows as dt^4; measured with
+#: tools/timestep_convergence.py (60 s, dt 0.1 against 0.05 s): S175 at 15 kn in its shipped
+#: sea, dt = T_e/9.9, roll within 0.22 % of its standard deviation, pitch and heave within
+#: 0.014 %; KCS in its shipped head sea, dt = T_e/25, all within 0.015 %.  At T_e/8 that is
+#: about (9.9/8)^4 x 0.22 % = 0.5 % of the roll standard deviation.
+STEPS_PER_ENCOUNTER_PERIOD = 8
+
+
 def _warn_time_step(waves, speed: float, heading: float, dt: float) -> None:
-    """Warn if dt > T_e / 20 for the shortest encounter period among the components that
-    carry 99 % of the wave variance."""
-    if not waves.n_components:
+    """Warn if dt > T_e / STEPS_PER_ENCOUNTER_PERIOD for the shortest encounter period among
+    the components that carry 99 % of the wave variance."""
+    from seasim.simulator.time_step import encounter_frequencies, main_components
+
+    keep = main_components(waves)
+    if not keep.size:
         return
-    var = waves.amplitude ** 2
-    order = np.argsort(var)[::-1]
-    keep = order[: int(np.searchsorted(np.cumsum(var[order]) / var.sum(), 0.99) + 1)]
-    beta = np.arctan2(waves.sin_dir[keep], waves.cos_dir[keep])
-    omega_e = np.abs(waves.omega[keep] - waves.k[keep] * speed * np.cos(beta + heading))
+    omega_e = encounter_frequencies(waves, speed, heading)[keep]
     if omega_e.max() > 0:
         t_e = 2 * math.pi / omega_e.max()
-        if dt > t_e / 20:
-            warnings.warn(f"dt = {dt} s is larger than T_e/20 = {t_e / 20:.3g} s for the shortest encounter period "
-                          f"of the components carrying 99 % of the wave variance; reduce dt for an accurate RK4 "
-                          "solution", TimeStepWarning, stacklevel=3)
+        n = STEPS_PER_ENCOUNTER_PERIOD
+        if dt > t_e / n:
+            warnings.warn(f"dt = {dt} s is larger than T_e/{n} = {t_e / n:.3g} s for the shortest encounter period "
+                          f"(T_e = {t_e:.3g} s) of the components carrying 99 % of the wave variance; RK4's error "
+                          f"in the motions grows as dt^4 (about 0.5 % of the roll standard deviation at T_e/{n}): "
+                          "reduce dt for an accurate solution", TimeStepWarning, stacklevel=3)
 
 
 @dataclass

@@ -132,3 +132,18 @@ def test_a_genuine_capsize_is_still_a_capsize(box_ship):
     assert res.message.startswith("capsize at t =")
     sim.initial_state[3] = math.radians(55.0)  # inside the vanishing angle: no capsize
     assert run_simulation(sim).event == "completed"
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "scenarios").glob("*.toml")), ids=lambda p: p.stem)
+def test_every_shipped_scenario_has_a_safe_and_accurate_time_step(path):
+    """Refused here if dt were unstable; and the accuracy warning (T_e/8) agrees with the
+    shipped dt (measured converged: tools/timestep_convergence.py, see TimeStepWarning)."""
+    import warnings
+
+    from seasim.simulator import TimeStepWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TimeStepWarning)
+        sim = simulation_of(load_scenario(path), duration=1.0)
+    fastest = time_scales(sim)[0]
+    assert sim.dt <= fastest.safe_dt, fastest.mode

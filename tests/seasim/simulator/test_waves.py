@@ -85,11 +85,11 @@ def test_coarse_time_step_for_the_encounter_period_warns(box_ship):
     from seasim.simulator.model import TimeStepWarning
 
     wave = spectra.RegularWave(2.0, length=100.0).realisation()  # T = 8.0 s
-    # head seas at 8 m/s: omega_e = omega + k U = 0.785 + 0.0628 * 8 -> T_e = 4.9 s, T_e/20 = 0.24 s
-    with pytest.warns(TimeStepWarning, match="T_e/20"):
-        build_simulation(box_ship, wave, speed=8.0, dt=0.3, duration=1.0)
+    # head seas at 8 m/s: omega_e = omega + k U = 0.785 + 0.0628 * 8 -> T_e = 4.9 s, T_e/8 = 0.61 s
+    with pytest.warns(TimeStepWarning, match="T_e/8 = 0.61"):
+        build_simulation(box_ship, wave, speed=8.0, dt=0.7, duration=1.0)
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("error", TimeStepWarning)
-        build_simulation(box_ship, wave, speed=0.0, dt=0.3, duration=1.0)  # T/20 = 0.4 s at rest
+        build_simulation(box_ship, wave, speed=0.0, dt=0.7, duration=1.0)  # T/8 = 1.0 s at rest
