@@ -21,8 +21,12 @@ Formulation (physics.md section 7; Perez & Fossen's seakeeping frame):
 * fixed DOFs hold their body-axis velocity (surge at U) with zero acceleration;
 * classic RK4 at a fixed step, all forces at every stage, the whole loop compiled and
   generated once per combination of force models (``seasim.kernels.integrator``);
-* events (capsize, non-finite state, pitch near 90 deg) end a run with a reason;
-  deck-edge immersion is a flag (``seasim.simulator.deck_edge``).
+* a dt beyond RK4's reach for the fastest mode (radiation poles, natural frequencies
+  with added mass, encounter frequency) is refused before the run
+  (``seasim.simulator.time_step``);
+* events (capsize, pitch near 90 deg, numerical divergence: a non-finite state or a
+  runaway step) end a run with a reason and a message; deck-edge immersion is a flag
+  (``seasim.simulator.deck_edge``).
 
 Reduced models: any subset of DOFs (e.g. 3-DOF heave-roll-pitch) from the same code;
 1-DOF roll with a GZ(phi, x_crest) table (``seasim.simulator.roll_gz_model``).
@@ -42,7 +46,8 @@ from seasim.simulator.model import (
 from seasim.simulator.roll_gz_model import RollRecord, simulate_roll_gz, simulate_roll_in_waves
 from seasim.simulator.run import SimulationResult, run_simulation
 from seasim.simulator.summary import roll_summary
+from seasim.simulator.time_step import TimeStepError, largest_safe_dt
 
 __all__ = ["DEFAULT_FORCES", "DOF_NAMES", "RollRecord", "Simulation", "SimulationResult", "SimulationSetupError",
-           "TimeStepWarning", "body_origin_pose", "build_simulation", "equilibrium_state", "roll_summary",
+           "TimeStepError", "TimeStepWarning", "body_origin_pose", "largest_safe_dt", "build_simulation", "equilibrium_state", "roll_summary",
            "run_simulation", "ship_context", "simulate_roll_gz", "simulate_roll_in_waves"]
