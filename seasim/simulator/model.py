@@ -39,11 +39,13 @@ class TimeStepWarning(UserWarning):
     """The time step is coarse for the encounter period of the main wave components."""
 
 
-#: dt above T_e / this warns.  RK4's error in the response grows as dt^4; measured with
-#: tools/timestep_convergence.py (60 s, dt 0.1 against 0.05 s): S175 at 15 kn in its shipped
-#: sea, dt = T_e/9.9, roll within 0.22 % of its standard deviation, pitch and heave within
-#: 0.014 %; KCS in its shipped head sea, dt = T_e/25, all within 0.015 %.  At T_e/8 that is
-#: about (9.9/8)^4 x 0.22 % = 0.5 % of the roll standard deviation.
+#: dt above T_e / this warns.  Measured with tools/timestep_convergence.py (60 s of the shipped
+#: scenario at dt 0.1, 0.05 and 0.025 s, each against the 0.025 s run): S175 at 15 kn in its
+#: shipped sea (dt 0.1 s = T_e/9.9) roll within 0.19 % of its standard deviation (0.10 % at
+#: 0.05 s: the error only halves, the hull-pressure integral over a triangulated waterline is
+#: only piecewise smooth), pitch 0.014 %, heave 0.008 %; KCS in its shipped head sea (dt 0.1 s
+#: = T_e/25) all within 0.016 %, falling ~dt^4.  Between those rates, at T_e/8 the roll error
+#: is 0.25-0.45 % of its standard deviation.
 STEPS_PER_ENCOUNTER_PERIOD = 8
 
 
@@ -61,9 +63,9 @@ def _warn_time_step(waves, speed: float, heading: float, dt: float) -> None:
         n = STEPS_PER_ENCOUNTER_PERIOD
         if dt > t_e / n:
             warnings.warn(f"dt = {dt} s is larger than T_e/{n} = {t_e / n:.3g} s for the shortest encounter period "
-                          f"(T_e = {t_e:.3g} s) of the components carrying 99 % of the wave variance; RK4's error "
-                          f"in the motions grows as dt^4 (about 0.5 % of the roll standard deviation at T_e/{n}): "
-                          "reduce dt for an accurate solution", TimeStepWarning, stacklevel=3)
+                          f"(T_e = {t_e:.3g} s) of the components carrying 99 % of the wave variance; beyond it the "
+                          f"error in the motions passes about 0.5 % of their standard deviation (measured below "
+                          f"that at T_e/{n}): reduce dt for an accurate solution", TimeStepWarning, stacklevel=3)
 
 
 @dataclass
