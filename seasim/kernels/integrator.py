@@ -58,7 +58,9 @@ def check_event(state, roll_index, pitch_index, roll_limit, roll_before, pitch_b
 @njit(cache=True)
 def rk4_run(system, t0, dt, n_steps, step_offset, record_every, record_final, state,
             roll_index, pitch_index, roll_limit, angle_step_limit, loads, times_out, states_out, loads_out):
-    """March state (overwritten) n_steps of dt [s] from t0 [s]; records (time, state, loads)
+    """March state (overwritten) n_steps of dt [s]: step i of this chunk starts at
+    t0 + (step_offset + i) dt (t0 the run's time origin, so that the result does not depend
+    on how the run is cut into chunks); records (time, state, loads)
     at global steps (step_offset + i) that are multiples of record_every, and after the last
     step if record_final.  On an event the offending state is the last record and the loop
     stops.  Returns (steps_done, records_written, event_code)."""
@@ -71,7 +73,7 @@ def rk4_run(system, t0, dt, n_steps, step_offset, record_every, record_final, st
     n_rec = 0
     half = 0.5 * dt
     for i in range(n_steps):
-        t = t0 + i * dt
+        t = t0 + (step_offset + i) * dt
         derivative(t, state, system, loads, k1)
         if (step_offset + i) % record_every == 0:
             times_out[n_rec] = t
@@ -101,7 +103,7 @@ def rk4_run(system, t0, dt, n_steps, step_offset, record_every, record_final, st
             loads_out[n_rec, :, :] = loads
             return i + 1, n_rec + 1, event
     if record_final and (step_offset + n_steps) % record_every == 0:
-        t = t0 + n_steps * dt
+        t = t0 + (step_offset + n_steps) * dt
         derivative(t, state, system, loads, k1)
         times_out[n_rec] = t
         states_out[n_rec, :] = state

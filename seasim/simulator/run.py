@@ -132,7 +132,7 @@ def run_simulation(sim: Simulation, *, chunk_steps: int | None = None, chunk_sec
             last = done + n == sim.n_steps
             tic = _time.perf_counter()
             before[:] = state
-            steps, recs, event = loop.rk4_run(system, done * sim.dt, sim.dt, n, done, sim.record_every, last,
+            steps, recs, event = loop.rk4_run(system, 0.0, sim.dt, n, done, sim.record_every, last,
                                               state, 3, 4, sim.roll_limit, ANGLE_STEP_LIMIT, loads,
                                               times[n_rec:], states[n_rec:], loads_out[n_rec:])
             done += steps

@@ -147,3 +147,17 @@ def test_every_shipped_scenario_has_a_safe_and_accurate_time_step(path):
         sim = simulation_of(load_scenario(path), duration=1.0)
     fastest = time_scales(sim)[0]
     assert sim.dt <= fastest.safe_dt, fastest.mode
+
+
+def test_the_result_does_not_depend_on_how_the_run_is_chunked(box_ship):
+    """Chunks follow wall time, so their lengths vary from run to run: the time of step n is
+    n dt from the run's origin in every chunking, and the records are bit-identical."""
+    wave = __import__("spectra").RegularWave(2.0, length=100.0).realisation()
+    sim = build_simulation(box_ship, wave, dofs=("heave", "roll", "pitch"), dt=0.05, duration=20.0,
+                           initial_roll=math.radians(3.0), speed=3.0)
+    a = run_simulation(sim, chunk_steps=7)
+    b = run_simulation(sim, chunk_seconds=0.01)
+    c = run_simulation(sim, chunk_steps=400)
+    for other in (b, c):
+        assert np.array_equal(a.time, other.time) and np.array_equal(a.states, other.states)
+        assert np.array_equal(a.loads, other.loads)
