@@ -23,6 +23,8 @@ from seasim.scenario import tables
 from seasim.scenario.schema import Problems, ScenarioError, check_table
 
 KNOT = 1852.0 / 3600.0  # m/s per knot
+MAX_SEED = 2 ** 63 - 1  # seeds and realisation indices are stored as 64-bit integers
+MAX_SCENARIO_BYTES = 10_000_000  # a scenario is a short text file; a table spectrum fits easily
 
 
 class ScenarioWarning(UserWarning):
@@ -127,11 +129,23 @@ def load_scenario(path: str | Path) -> Scenario:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"scenario file not found: {path}")
+    if path.stat().st_size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(str(path), [f"the file is {path.stat().st_size:,} bytes: a scenario is a short text "
+                                        f"file (at most {MAX_SCENARIO_BYTES:,} bytes); check the file name"])
+    raw = path.read_bytes()
     try:
-        with path.open("rb") as fh:
-            data = tomllib.load(fh)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        raise ScenarioError(str(path), [f"not UTF-8 text: byte 0x{raw[exc.start]:02x} on line {line} cannot be "
+                                        "decoded; save the file as UTF-8 (TOML files are UTF-8)"]) from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(str(path), [f"not valid TOML: {exc}"]) from None
+    except RecursionError:
+        raise ScenarioError(str(path), ["not a usable TOML file: arrays or tables are nested too deeply to read; "
+                                        "a scenario needs at most a few levels"]) from None
     return parse_scenario(data, source=str(path), base_dir=path.parent)
 
 
@@ -152,6 +166,11 @@ def parse_scenario(data: dict[str, Any], *, source: str = "<scenario>", base_dir
     systems = _check_systems(sea, p) if sea else []
     _check_sea_kind(sea, systems, p)
     _check_ship(ship, data.get("ship", {}), p)
+    for key in ("seed", "realisation"):
+        value = sea.get(key) if isinstance(sea, dict) else None
+        if isinstance(value, int) and value > MAX_SEED:
+            p.append(f"[sea] {key} = {value}: larger than 2^63 - 1 = {MAX_SEED}, which the result file "
+                     f"cannot store; use a smaller {key}")
     problems.raise_if_any()
 
     ship_spec = ShipSpec(
@@ -405,6 +424,9 @@ def _warn_doubtful(sea: SeaSpec, run: RunSpec, source: str) -> None:
         warnings.warn(f"{source}: [run] dt_s = {run.dt} is larger than T/20 = {min(periods) / 20:.3f} s for the "
                       "shortest period given; reduce dt_s for an accurate RK4 solution", ScenarioWarning,
                       stacklevel=3)
+    if sea.ramp_duration > run.duration:
+        warnings.warn(f"{source}: [sea] ramp_s = {sea.ramp_duration:g} s is longer than [run] duration_s = "
+                      f"{run.duration:g} s: the waves never reach their full height", ScenarioWarning, stacklevel=3)
     if run.duration / run.dt > 5e7:
         raise ScenarioError(source, [f"[run] duration_s / dt_s = {run.duration / run.dt:.3g} steps: too many; "
                                      "shorten the run or increase dt_s"])

@@ -46,22 +46,33 @@ class TimeStepWarning(UserWarning):
     """The time step is coarse for the encounter period of the main wave components."""
 
 
+#: dt above T_e / this warns.  Measured with tools/timestep_convergence.py (60 s of the shipped
+#: scenario at dt 0.1, 0.05 and 0.025 s, each against the 0.025 s run): S175 at 15 kn in its
+#: shipped sea (dt 0.1 s = T_e/9.9) roll within 0.19 % of its standard deviation (0.10 % at
+#: 0.05 s: the error only halves, the hull-pressure integral over a triangulated waterline is
+#: only piecewise smooth), pitch 0.014 %, heave 0.008 %; KCS in its shipped head sea (dt 0.1 s
+#: = T_e/25) all within 0.016 %, falling ~dt^4.  Between those rates, at T_e/8 the roll error
+#: is 0.25-0.45 % of its standard deviation.
+STEPS_PER_ENCOUNTER_PERIOD = 8
+
+
 def _warn_time_step(waves, speed: float, heading: float, dt: float) -> None:
-    """Warn if dt > T_e / 20 for the shortest encounter period among the components that
-    carry 99 % of the wave variance."""
-    if not waves.n_components:
+    """Warn if dt > T_e / STEPS_PER_ENCOUNTER_PERIOD for the shortest encounter period among
+    the components that carry 99 % of the wave variance."""
+    from seasim.simulator.time_step import encounter_frequencies, main_components
+
+    keep = main_components(waves)
+    if not keep.size:
         return
-    var = waves.amplitude ** 2
-    order = np.argsort(var)[::-1]
-    keep = order[: int(np.searchsorted(np.cumsum(var[order]) / var.sum(), 0.99) + 1)]
-    beta = np.arctan2(waves.sin_dir[keep], waves.cos_dir[keep])
-    omega_e = np.abs(waves.omega[keep] - waves.k[keep] * speed * np.cos(beta + heading))
+    omega_e = encounter_frequencies(waves, speed, heading)[keep]
     if omega_e.max() > 0:
         t_e = 2 * math.pi / omega_e.max()
-        if dt > t_e / 20:
-            warnings.warn(f"dt = {dt} s is larger than T_e/20 = {t_e / 20:.3g} s for the shortest encounter period "
-                          f"of the components carrying 99 % of the wave variance; reduce dt for an accurate RK4 "
-                          "solution", TimeStepWarning, stacklevel=3)
+        n = STEPS_PER_ENCOUNTER_PERIOD
+        if dt > t_e / n:
+            warnings.warn(f"dt = {dt} s is larger than T_e/{n} = {t_e / n:.3g} s for the shortest encounter period "
+                          f"(T_e = {t_e:.3g} s) of the components carrying 99 % of the wave variance; beyond it the "
+                          f"error in the motions passes about 0.5 % of their standard deviation (measured below "
+                          f"that at T_e/{n}): reduce dt for an accurate solution", TimeStepWarning, stacklevel=3)
 
 
 @dataclass
@@ -102,6 +113,12 @@ def _check_dofs(dofs) -> np.ndarray:
     bad = [d for d in dofs if d not in DOF_NAMES]
     if bad:
         raise SimulationSetupError(f"dofs: got {bad}, expected names among {list(DOF_NAMES)}")
+    if not dofs:
+        raise SimulationSetupError(f"dofs: got [], expected at least one free DOF among {list(DOF_NAMES)} "
+                                   "(e.g. [\"heave\", \"roll\", \"pitch\"])")
+    repeated = sorted({d for d in dofs if dofs.count(d) > 1})
+    if repeated:
+        raise SimulationSetupError(f"dofs: {repeated} listed more than once in {list(dofs)}; list each DOF once")
     return np.array([d in dofs for d in DOF_NAMES])
 
 
@@ -157,7 +174,7 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
                      speed: float = 0.0, heading: float = math.pi, dt: float = 0.05, duration: float = 600.0,
                      initial_roll: float = 0.0, initial_state=None, record_every: int = 1,
                      roll_limit: float = DEFAULT_CAPSIZE_ROLL,
-                     pressure_model: str = "wheeler_stretching") -> Simulation:
+                     pressure_model: str = "wheeler_stretching", check_dt: bool = True) -> Simulation:
     """Prepare a run of ``ship`` (a ShipCondition; or give ``context``) in ``waves``
     (a spectra realisation, a component dict, WaveComponents or None for calm water).
 
@@ -167,7 +184,8 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     dofs: free DOF names (others fixed at their initial body velocity); speed U [m/s];
     heading mu [rad] (pi: head seas); dt, duration [s]; initial_roll [rad] added to the
     equilibrium; initial_state (12,) replaces the equilibrium; record_every [steps];
-    roll_limit [rad] stops the run as a capsize.
+    roll_limit [rad] stops the run as a capsize; check_dt: refuse a dt beyond RK4's reach
+    for the fastest mode (``seasim.simulator.time_step``; False only to study divergence).
     """
     if context is None:
         if ship is None:
@@ -178,6 +196,14 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
             raise SimulationSetupError(f"{name}: got {value!r}, expected a positive finite number (SI: s or rad)")
     if int(record_every) < 1:
         raise SimulationSetupError(f"record_every: got {record_every!r}, expected an integer >= 1 (steps)")
+    n_steps = int(round(duration / dt))
+    if n_steps < 1:
+        raise SimulationSetupError(f"duration: got {duration!r} s, shorter than one time step dt = {dt!r} s; "
+                                   "give a duration of at least dt")
+    if int(record_every) > n_steps:
+        raise SimulationSetupError(f"record_every: got {record_every!r} steps, more than the run's {n_steps} steps "
+                                   f"(duration {duration!r} s / dt {dt!r} s): only the first state would be "
+                                   f"recorded; set record_every <= {n_steps}")
     force_settings = dict(force_settings or {})
     unknown = sorted(set(force_settings) - set(forces))
     if unknown:
@@ -228,8 +254,7 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     extra = [m.initial_extra_state if m.initial_extra_state is not None else np.zeros(m.n_extra_states)
              for m in models]
     state0 = np.concatenate([rigid] + extra) if extra else rigid.copy()
-    n_steps = int(round(duration / dt))
-    return Simulation(forces=models, mass=context.mass, inertia=np.ascontiguousarray(context.inertia),
+    sim = Simulation(forces=models, mass=context.mass, inertia=np.ascontiguousarray(context.inertia),
                       cg_body=context.cg_body, mass_matrix=m_rb + added, free=free,
                       initial_state=np.ascontiguousarray(state0), dt=float(dt), n_steps=n_steps,
                       record_every=int(record_every), roll_limit=float(roll_limit), context=context,
@@ -238,6 +263,11 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
                                 "heading_rad": float(heading), "dt_s": float(dt), "duration_s": float(duration),
                                 "initial_roll_rad": float(initial_roll), "record_every": int(record_every),
                                 "roll_limit_rad": float(roll_limit), "pressure_model": pressure_model})
+    if check_dt:
+        from seasim.simulator.time_step import check_time_step
+
+        check_time_step(sim)
+    return sim
 
 
 __all__ = ["DEFAULT_FORCES", "DOF_NAMES", "MINIMAL_FORCES", "Simulation", "SimulationSetupError", "body_origin_pose",
