@@ -41,7 +41,10 @@ def run(args) -> int:
     from seasim.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    output = Path(args.output) if args.output else Path(scenario.ship.base_dir) / scenario.outputs.directory / "ensemble.h5"
+    from seasim.cli.output_paths import default_output_path
+
+    # the same rule as seasim run: [outputs] directory relative to the working directory
+    output = Path(args.output) if args.output else default_output_path(scenario, "ensemble.h5")
 
     def written(c, i, path):
         if args.no_progress:

@@ -155,3 +155,32 @@ def test_ctrl_c_twice_stops_within_a_second_or_two_and_saves(tmp_path):
     assert ds.attrs["event"] == "interrupted" and 0 < ds.sizes["time"] < 2_000_000
     assert not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
     assert waited < 30.0, waited  # includes writing the file and the interpreter's exit
+
+
+def test_run_and_ensemble_default_outputs_follow_one_rule(tmp_path, monkeypatch):
+    """`seasim ensemble` without -o writes under [outputs] directory relative to the working
+    directory, as `seasim run` does (not relative to the scenario's folder)."""
+    import seasim.ensemble as ensemble_pkg
+
+    (tmp_path / "scenarios").mkdir()
+    scenario = tmp_path / "scenarios" / "regular.toml"
+    scenario.write_text(CALM.format(duration=0.5, directory="out").replace('kind = "calm"',
+                                                                           'kind = "regular"\nheight_m = 1.0\n'
+                                                                           'length_m = 100.0'))
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    seen = {}
+
+    class _Report:
+        path, ran, already_done, failed, backend, workers, wall_time = Path("x"), 0, 0, {}, "local", 1, 0.0
+        events, discarded, retried, n_conditions, all_failed = {}, [], [], 1, False
+
+    def fake_run_ensemble(scenario, **kwargs):
+        seen["output"] = Path(kwargs["output"])
+        return _Report()
+
+    monkeypatch.setattr(ensemble_pkg, "run_ensemble", fake_run_ensemble)
+    assert main(["ensemble", str(scenario), "-n", "1", "--no-progress"]) == 0
+    assert seen["output"] == Path("out") / "ensemble.h5"
+    assert (work / seen["output"]).parent.resolve() == (work / "out").resolve()
