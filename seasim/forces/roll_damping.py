@@ -80,7 +80,7 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, a44: floa
         omega = math.sqrt(c44 / (i44 + a44_used))
         ikeda = ikeda_simplified_roll_damping(
             length=h.lpp, beam=h.beam, draft=h.draft, block_coefficient=h.cb, midship_coefficient=h.cm,
-            og=ship.kg - h.draft, roll_frequency=omega,
+            og=h.draft - ship.kg, roll_frequency=omega,
             roll_amplitude=math.radians(take_float(settings, "roll_amplitude_deg", 10.0, unit="deg", minimum=0.0,
                                                    where=WHERE)),
             speed=context.speed,

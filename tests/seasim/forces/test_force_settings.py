@@ -61,12 +61,32 @@ def test_capsize_ends_the_run_with_a_reason_and_keeps_the_record(box_ship):
     assert run_simulation(sim).event == "completed"
 
 
+def test_ikeda_og_is_draft_minus_kg(kcs_ship):
+    """OG = d - KG, positive downwards (Kawahara et al.): the KCS design condition has G
+    above the waterline (KG 14.3 m > d 10.8 m), OG/d = -0.33, inside (-1.5, 0.2)."""
+    from seasim.damping.ikeda import ikeda_simplified_roll_damping
+
+    sim = build_simulation(kcs_ship, None, force_settings={"roll_damping": {"model": "ikeda",
+                                                                            "roll_amplitude_deg": 5.0}},
+                           duration=1.0)
+    rd = sim.settings["force_settings"]["roll_damping"]
+    h = kcs_ship.hydrostatics
+    og = h.draft - kcs_ship.kg
+    assert og / h.draft == pytest.approx(-0.33, abs=0.02)
+    direct = ikeda_simplified_roll_damping(length=h.lpp, beam=h.beam, draft=h.draft, block_coefficient=h.cb,
+                                           midship_coefficient=h.cm, og=og, roll_frequency=rd["roll_frequency_rad_s"],
+                                           roll_amplitude=math.radians(5.0), density=1025.0, gravity=9.80665)
+    assert rd["b1_Nms"] == pytest.approx(direct.coefficients()[0], rel=1e-12)
+    assert rd["b2_Nms2"] == pytest.approx(direct.coefficients()[1], rel=1e-12)
+
+
 def test_ikeda_outside_its_range_raises_unless_told_to_warn(kcs_ship):
     from seasim.damping.ikeda import IkedaRangeWarning
 
-    settings = {"model": "ikeda", "roll_amplitude_deg": 5.0}
-    # KCS design: OG/d = 0.33 is outside Kawahara et al.'s (-1.5, 0.2)
-    with pytest.raises(ValueError, match="og/draft"):
+    # bilge keels of 0.6 L are outside the method's l_BK/L range 0.05-0.4
+    settings = {"model": "ikeda", "roll_amplitude_deg": 5.0, "bilge_keel_length_m": 0.6 * 230.0,
+                "bilge_keel_breadth_m": 0.4}
+    with pytest.raises(ValueError, match="bilge_keel_length/length"):
         build_simulation(kcs_ship, None, force_settings={"roll_damping": settings}, duration=1.0)
     with pytest.warns(IkedaRangeWarning):
         sim = build_simulation(kcs_ship, None, force_settings={"roll_damping": {**settings, "out_of_range": "warn"}},
