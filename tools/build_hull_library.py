@@ -51,6 +51,16 @@ COUNT_TOLERANCE = 0.15
 SURVIVAL = 0.01
 #: vertices closer than this to the baseline (m) are put on it
 BASELINE_SNAP = 1e-3
+#: edges longer than this fraction of Lpp are split even beyond the target count (up to
+#: its tolerance): wave pressure is integrated over the panels
+MAX_EDGE_LPP = {"1k": 0.12, "3k": 0.08, "10k": 0.05}
+#: weight of |dLCB| / L against |dV/V| + |dAwp/Awp| when a symmetric decimation is scored
+LCB_WEIGHT = 10.0
+#: decimation targets of a closed half hull, as fractions of half the target (its cap is
+#: dropped after decimation: see decimate)
+SYMMETRIC_FACTORS = (1.0, 1.1, 1.2, 1.3)
+#: vertices closer than this to the centreplane (m) are put on it before mirroring
+CENTRELINE_SNAP = 1e-3
 #: decimate to this fraction of the target, then bisect the longest edges up to it
 DECIMATE_FRACTION = 0.8
 #: fast-simplification "agg" values tried (lower: more careful collapses)
@@ -101,6 +111,25 @@ def draft_volume(mesh: HullMesh, draft: float) -> tuple[float, float]:
     return vol, awp
 
 
+def draft_lcb(mesh: HullMesh, draft: float) -> float:
+    """x of the centre of buoyancy below z = draft of a closed mesh at even keel (m).
+
+    As :func:`draft_volume`: int_V x dV = (1/2) int_S x^2 n_x dA over the wetted part S
+    (the waterplane has n_x = 0), with the exact integral of x^2 over each triangle.
+    """
+    from hulls.clipping import clip_below
+
+    wet, _ = clip_below(mesh, draft)
+    v = wet.vertices
+    a, b, c = v[wet.faces[:, 0]], v[wet.faces[:, 1]], v[wet.faces[:, 2]]
+    cross = np.cross(b - a, c - a)                  # 2 x area x normal
+    xa, xb, xc = a[:, 0], b[:, 0], c[:, 0]
+    x2 = (xa * xa + xb * xb + xc * xc + xa * xb + xb * xc + xa * xc) / 6.0   # int x^2 dA / A
+    moment = float(0.5 * np.sum(x2 * 0.5 * cross[:, 0]))
+    vol, _ = draft_volume(mesh, draft)
+    return moment / vol
+
+
 def _decimate_once(mesh: HullMesh, target_faces: int, agg: float) -> HullMesh:
     import fast_simplification
 
@@ -127,7 +156,8 @@ def on_baseline(mesh: HullMesh) -> HullMesh:
     return HullMesh(v, mesh.faces, name=mesh.name, source=mesh.source)
 
 
-def decimate(sources: list[HullMesh], target_faces: int, draft: float) -> HullMesh:
+def decimate(sources: list[HullMesh], target_faces: int, draft: float,
+             reference: HullMesh | None = None) -> HullMesh:
     """Quadric decimation to about ``target_faces`` triangles (deterministic).
 
     The same quadric decimation as ``hulls.tools.remesh`` (fast-simplification), called
@@ -141,17 +171,37 @@ def decimate(sources: list[HullMesh], target_faces: int, draft: float) -> HullMe
     area within ``SURVIVAL`` of the full surface's. The acceptable candidate with the
     smallest |dV/V| + |dAwp/Awp| is returned (a single collapse order can fold a face or
     stall on a flat deck: the search makes the result robust, and stays deterministic).
+
+    With a ``reference`` (the full surface), ``sources`` are closed half hulls
+    (:func:`closed_half`): each is decimated to ``SYMMETRIC_FACTORS`` x ``target_faces``
+    / 2 (+ 2j, j = -1..1), the decimated half is mirrored (:func:`mirrored_half`,
+    which drops its centreplane cap) and that symmetric candidate is checked against
+    ``target_faces`` and scored against the reference, its LCB included
+    (``LCB_WEIGHT``).
     """
     from hulls.tools import repair
 
-    ref_v, ref_a = draft_volume(sources[0], draft)
+    symmetric = reference is not None
+    ref_mesh = reference if symmetric else sources[0]
+    ref_v, ref_a = draft_volume(ref_mesh, draft)
+    ref_x = draft_lcb(ref_mesh, draft) if symmetric else 0.0
     best, best_err, why = None, np.inf, ""
-    candidates = [(src, target_faces + 2 * j, agg) for src in sources
-                  for agg in AGGRESSIVENESS for j in range(-3, 4)]
+    if symmetric:
+        candidates = [(src, int(round(f * target_faces / 2)) + 2 * j, agg) for src in sources
+                      for agg in AGGRESSIVENESS for f in SYMMETRIC_FACTORS for j in (-1, 0, 1)]
+    else:
+        candidates = [(src, target_faces + 2 * j, agg) for src in sources
+                      for agg in AGGRESSIVENESS for j in range(-3, 4)]
     for src, t, agg in candidates:
         if t >= src.n_faces:
             continue
         out = _decimate_once(src, t, agg)
+        if symmetric:
+            try:
+                out = mirrored_half(out)
+            except MeshError as exc:
+                why = str(exc)
+                continue
         if not check_mesh(out).ok:   # e.g. a face collapsed onto coincident vertices
             try:
                 out = repair(out)
@@ -166,6 +216,9 @@ def decimate(sources: list[HullMesh], target_faces: int, draft: float) -> HullMe
             continue
         vol, awp = draft_volume(out, draft)
         err = abs(vol / ref_v - 1.0) + abs(awp / ref_a - 1.0)
+        if symmetric:   # the LCB too (weight: its test tolerance is 1/15 of the volume's)
+            span = float(np.ptp(ref_mesh.vertices[:, 0]))
+            err += LCB_WEIGHT * abs(draft_lcb(out, draft) - ref_x) / span
         if abs(vol / ref_v - 1) > SURVIVAL or abs(awp / ref_a - 1) > SURVIVAL:
             why = f"V {vol:.1f} vs {ref_v:.1f}, Awp {awp:.1f} vs {ref_a:.1f}"
             continue
@@ -177,15 +230,69 @@ def decimate(sources: list[HullMesh], target_faces: int, draft: float) -> HullMe
     return best
 
 
-def split_longest_edges(mesh: HullMesh, target_faces: int) -> HullMesh:
-    """Bisect the longest edges until the mesh has about ``target_faces`` triangles.
+def port_half(mesh: HullMesh) -> HullMesh:
+    """The port half (y >= 0) of a closed ``mesh``, open along the centreplane y = 0.
+
+    Cut by ``hulls.clipping.clip_mesh`` (one new vertex per crossing edge, placed exactly
+    on the plane); vertices within ``CENTRELINE_SNAP`` of the plane are put on it
+    first, so the cut makes no sliver faces.
+    """
+    from hulls.clipping import clip_mesh
+
+    v = mesh.vertices.copy()
+    v[np.abs(v[:, 1]) < CENTRELINE_SNAP, 1] = 0.0
+    half, _ = clip_mesh(HullMesh(v, mesh.faces, name=mesh.name, source=mesh.source), (0.0, -1.0, 0.0), 0.0)
+    return half
+
+
+def closed_half(mesh: HullMesh) -> HullMesh:
+    """The port half of a closed ``mesh`` closed by a flat cap on the centreplane y = 0
+    (``hulls.tools.close_deck``, refined), so that it can be decimated as a solid."""
+    from hulls.tools import close_deck
+
+    half = port_half(mesh)
+    turn = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])   # 90 deg about x: z' = y
+    up = HullMesh(half.vertices @ turn.T, half.faces, name=half.name, source=half.source)
+    capped = close_deck(up, z=0.0)
+    v = capped.vertices @ turn          # back (turn is orthogonal)
+    v[np.abs(v[:, 1]) < 1e-9 * float(np.ptp(v[:, 0])), 1] = 0.0
+    return HullMesh(v, capped.faces, name=mesh.name, source=mesh.source)
+
+
+def mirrored_half(half: HullMesh) -> HullMesh:
+    """The full hull from a decimated :func:`closed_half`: the vertices of its cap (the
+    faces facing starboard, n_y < -0.999; decimation moves them up to a few mm off the
+    plane) and any within ``CENTRELINE_SNAP`` of y = 0 are put on it, the cap (now lying
+    in the plane) is dropped and the rest mirrored (:func:`mirrored`). Raises MeshError
+    if the half still crosses y = 0."""
+    v = half.vertices.copy()
+    cap = half.face_normals[:, 1] < -0.999
+    v[np.unique(half.faces[cap]), 1] = 0.0
+    v[np.abs(v[:, 1]) < CENTRELINE_SNAP, 1] = 0.0
+    return mirrored(HullMesh(v, half.faces, name=half.name, source=half.source))
+
+
+def mirrored(half: HullMesh) -> HullMesh:
+    """The full hull from its port half, reflected exactly about y = 0
+    (``hulls.tools.mirror_half``: reversed winding, centreplane vertices welded)."""
+    from hulls.tools import mirror_half
+
+    full = mirror_half(half, "y")
+    return HullMesh(full.vertices, full.faces, name=half.name, source=half.source)
+
+
+def split_longest_edges(mesh: HullMesh, target_faces: int, max_edge: float = np.inf,
+                        max_faces: int | None = None) -> HullMesh:
+    """Bisect the longest edges until the mesh has about ``target_faces`` triangles, and
+    beyond (up to ``max_faces``) while an edge is longer than ``max_edge`` (m).
 
     Quadric decimation keeps curvature and leaves flat sides and decks as a few long
     slivers (edges up to half the ship: 140 m on the 1k KCS), too coarse to integrate a
     wave's pressure over. Each bisection splits both faces of the longest edge at its
-    midpoint (conforming, so the mesh stays closed and consistently wound); the surface
-    itself, and so every hydrostatic integral, is unchanged. Ties are broken by vertex
-    index: deterministic.
+    midpoint (conforming, so the mesh stays closed and consistently wound; an open edge,
+    the centreplane of a half hull, splits its one face); the surface itself, and so
+    every hydrostatic integral, is unchanged. Ties are broken by vertex index:
+    deterministic.
     """
     V = [tuple(p) for p in mesh.vertices]
     F = [list(map(int, f)) for f in mesh.faces]
@@ -208,10 +315,33 @@ def split_longest_edges(mesh: HullMesh, target_faces: int) -> HullMesh:
     def replace(key, old, new):
         lst = emap[key]
         lst[lst.index(old)] = new
-    while len(F) < target_faces - 1 and heap:
-        negl, a, b = heapq.heappop(heap)
+    cap = target_faces if max_faces is None else max_faces
+    while heap:
+        negl, a, b = heap[0]
         key = (a, b)
-        if key not in emap:
+        if key not in emap:               # split already
+            heapq.heappop(heap)
+            continue
+        if len(F) >= cap - 1 or (len(F) >= target_faces - 1 and -negl <= max_edge):
+            break
+        heapq.heappop(heap)
+        if len(emap[key]) == 1:            # an open edge (the centreplane of a half hull)
+            f1 = emap[key][0]
+            c, _ = third(F[f1], a, b)
+            if c is None:
+                a, b = b, a
+                c, _ = third(F[f1], a, b)
+            m, n1 = len(V), len(F)
+            pa, pb = V[a], V[b]
+            V.append(((pa[0]+pb[0])/2, (pa[1]+pb[1])/2, (pa[2]+pb[2])/2))
+            F[f1] = [a, m, c]; F.append([m, b, c])
+            del emap[key]
+            replace((min(b, c), max(b, c)), f1, n1)
+            emap[(min(a, m), max(a, m))] = [f1]
+            emap[(min(m, b), max(m, b))] = [n1]
+            emap[(min(m, c), max(m, c))] = [f1, n1]
+            for (u, w) in ((a, m), (m, b), (m, c)):
+                heapq.heappush(heap, (-length(u, w), min(u, w), max(u, w)))
             continue
         f1, f2 = emap[key]
         c, k1 = third(F[f1], a, b)
@@ -373,18 +503,32 @@ def library_meshes(name: str, log=lambda s: None,
 
     Each resolution is decimated to ``DECIMATE_FRACTION`` of its target from the full
     surface (made here unless given) or from the next finer resolution, whichever keeps
-    the draft volume and waterplane better; then its longest edges are bisected up to
-    the target (more even panels, same surface).
+    the draft volume, waterplane and LCB better: the port half of the source, closed on
+    the centreplane (:func:`closed_half`), is decimated and mirrored (see
+    :func:`decimate`); then the port half of the result (:func:`port_half`) has
+    its longest edges bisected up to half the target, and beyond while an edge is longer
+    than ``MAX_EDGE_LPP`` (more even panels, same surface),
+    and is mirrored onto starboard (:func:`mirrored`): every library mesh is exactly
+    symmetric. Decimation and edge splitting do not keep
+    port and starboard alike (before this step the KCS 1k mesh listed 1.1 deg in calm
+    water); the library's ships are symmetric, and the diffraction and radiation
+    solvers use that symmetry. Every starboard vertex is the exact mirror image of a
+    port one: the transverse centre of buoyancy and the list vanish to round-off.
     """
     if full is None:
         full = full_surface(name, log)
-    draft = float(read_toml(name)["design_draft_m"])
+    info = read_toml(name)
+    draft, lpp = float(info["design_draft_m"]), float(info["lpp_m"])
     out: dict[str, HullMesh] = {}
     finer: list[HullMesh] = []
+    full_half = closed_half(full)
     for res in sorted(RESOLUTIONS, key=RESOLUTIONS.get, reverse=True):
         target = RESOLUTIONS[res]
-        mesh = decimate([full] + finer, int(round(DECIMATE_FRACTION * target)), draft)
-        mesh = split_longest_edges(mesh, target)
+        sym = decimate([full_half] + [closed_half(m) for m in finer], int(round(DECIMATE_FRACTION * target)),
+                       draft, reference=full)
+        half = port_half(sym)
+        mesh = mirrored(split_longest_edges(half, target // 2, max_edge=MAX_EDGE_LPP[res] * lpp,
+                                            max_faces=int(target * (1 + COUNT_TOLERANCE) / 2)))
         report = check_mesh(mesh)
         if not report.ok or abs(mesh.n_faces / target - 1.0) > COUNT_TOLERANCE:
             raise RuntimeError(f"{name} {res}: the built mesh fails its checks or has "
