@@ -1,11 +1,12 @@
 """Build the shipped radiation databases into seasim/data/bem/ (one command per hull).
 
-    python tools/build_bem_databases.py kcs            # also: dtc, tanker246
+    python tools/build_bem_databases.py kcs            # also: dtc, tanker246, s175
     python tools/build_bem_databases.py kcs --resolution 1k --n-omega 20
 
-Each is the hull's first loading condition at the defaults of
-:func:`seasim.radiation.database.radiation_database` (3k mesh, 30 frequencies from
-wavelength 8 Lpp to Lpp/12, headings 0..180 deg every 30). Prints the wall time.
+Each is the hull's first loading condition (s175: "ittc") at the defaults of
+:func:`seasim.radiation.database.radiation_database` (3k mesh, 40 frequencies from the
+lower of wavelength 8 Lpp and half the roll natural frequency up to wavelength Lpp/12,
+headings 0..180 deg every 30; the frequency-domain state-space fit). Prints the wall time.
 
     python tools/build_bem_databases.py kcs dtc tanker246 --refit-state-space
 
@@ -30,7 +31,7 @@ from seasim.radiation.database import (DEFAULT_N_OMEGA, DEFAULT_RESOLUTION,  # n
                                        radiation_database, read_database, refit_state_space, shipped_dir,
                                        write_database)
 
-SHIPPED = ("kcs", "dtc", "tanker246")
+SHIPPED = ("kcs", "dtc", "tanker246", "s175")
 
 
 def main(argv=None) -> int:
@@ -48,8 +49,6 @@ def main(argv=None) -> int:
         out = shipped_dir() / f"{name}-{args.resolution}.h5"
         ds, path = radiation_database(name, None, args.resolution, n_omega=args.n_omega, output=out,
                                       force=True, return_path=True)
-        refit_state_space(ds)          # the frequency-domain fit (compute_database fits by ERA)
-        write_database(ds, path)
         print(f"{name}: {path} {path.stat().st_size / 1e6:.2f} MB, {ds.attrs['n_panels_wetted']} + "
               f"{ds.attrs['n_panels_lid']} panels, {ds.omega.size} omegas, {ds.heading.size} headings, "
               f"solve {ds.attrs['solve_wall_time_s']:.0f} s, total {time.perf_counter() - t0:.0f} s")

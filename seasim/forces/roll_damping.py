@@ -4,13 +4,18 @@ Settings (scenario ``[forces.roll_damping]``, SI in the key names):
 
 * ``model = "polynomial"``: ``b1_Nms``, ``b2_Nms2``, ``b3_Nms3`` (>= 0; default 0);
 * ``model = "fraction_of_critical"``: ``zeta`` (default 0.05, the ABS default):
-  b1 = 2 zeta sqrt((I44 + A44) C44), C44 = rho g V GM, A44 from the radiation model's
-  A_inf if one is built before this force, else ``a44_kgm2`` (default 0);
+  b1 = 2 zeta sqrt((I44 + A44) C44) = 2 zeta C44 / omega_n, C44 = rho g V GM;
 * ``model = "ikeda"``: Ikeda's simplified method (Kawahara, Maekawa, Ikeda 2009) from the
-  hull particulars at the natural roll frequency, with ``roll_amplitude_deg`` (default
+  hull particulars at the natural roll frequency omega_n, with ``roll_amplitude_deg`` (default
   10), ``bilge_keel_length_m`` and ``bilge_keel_breadth_m`` (default 0: none),
   ``out_of_range`` ("raise" default, or "warn" to extrapolate knowingly); its
   result gives (b1, b2, b3) through ``IkedaRollDamping.coefficients()``.
+
+The natural roll frequency and the virtual inertia I44 + A44 are those of the model
+being run (:mod:`seasim.damping.natural_roll`): with a radiation database, A44(omega_n)
+by fixed-point iteration on its A44(omega) (what A_inf plus the radiation memory give
+at omega_n); with radiation arrays but no database, the A_inf they carry; without a
+radiation force, ``a44_kgm2`` (default 0: the dry ship that is simulated).
 
 Coefficients in N m s, N m s^2, N m s^3 (per rad powers), roll rate p in rad/s.
 """
@@ -41,7 +46,27 @@ def _known(settings: dict, keys: set) -> None:
                                 f"expected some of {sorted(keys)}")
 
 
-def build(context: ForceContext, settings: dict, state_offset: int, *, a44: float | None = None) -> ForceModel:
+def _natural_roll(i44: float, c44: float, a44: float | None, database, settings: dict):
+    from seasim.damping.natural_roll import natural_roll, roll_added_inertia_curve
+
+    if c44 <= 0:
+        raise ForceSettingError(f"{WHERE}model {settings.get('model')!r} needs GM > 0 (a roll frequency)")
+    if database is not None:
+        w, a, a_inf = roll_added_inertia_curve(database)
+        return natural_roll(dry_inertia=i44, restoring=c44, omega=w, added_inertia=a, added_inertia_inf=a_inf,
+                            source="A44(omega) of the run's radiation database")
+    if a44 is not None:
+        return natural_roll(dry_inertia=i44, restoring=c44, added_inertia=a44,
+                            source="A_inf of the run's radiation model (no database)")
+    a44_set = take_float(settings, "a44_kgm2", 0.0, unit="kg m^2", minimum=0.0, where=WHERE)
+    return natural_roll(dry_inertia=i44, restoring=c44, added_inertia=a44_set,
+                        source="[forces.roll_damping] a44_kgm2 (no radiation force)")
+
+
+def build(context: ForceContext, settings: dict, state_offset: int, *, a44: float | None = None,
+          database=None) -> ForceModel:
+    """a44 [kg m^2]: A_inf of the radiation model built before; database: its radiation
+    database (Dataset or path), whose A44(omega) gives the natural roll frequency."""
     model = settings.get("model", "fraction_of_critical")
     if model not in MODELS:
         raise ForceSettingError(f"{WHERE}model: got {model!r}, expected one of {list(MODELS)}")
@@ -57,16 +82,16 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, a44: floa
     elif model == "fraction_of_critical":
         _known(settings, {"model", "zeta", "a44_kgm2"})
         zeta = take_float(settings, "zeta", 0.05, unit="(fraction of critical)", minimum=0.0, where=WHERE)
-        a44_used = a44 if a44 is not None else take_float(settings, "a44_kgm2", 0.0, unit="kg m^2", minimum=0.0,
-                                                          where=WHERE)
         if c44 <= 0:
             raise ForceSettingError(f"{WHERE}model 'fraction_of_critical' needs GM > 0; got GM = {context.gm} m")
-        damping = FractionOfCriticalDamping(zeta=zeta, virtual_inertia=i44 + a44_used, restoring=c44)
+        nat = _natural_roll(i44, c44, a44, database, settings)
+        damping = FractionOfCriticalDamping(zeta=zeta, virtual_inertia=nat.virtual_inertia, restoring=c44)
         b = damping.coefficients()
-        info = {"zeta": zeta, "a44_kgm2": a44_used, "virtual_inertia_kgm2": i44 + a44_used, "c44_Nm": c44}
+        info = {"zeta": zeta, "a44_kgm2": nat.added_inertia, "virtual_inertia_kgm2": nat.virtual_inertia,
+                "c44_Nm": c44, "roll_frequency_rad_s": nat.omega, "natural_roll": nat.describe()}
     else:
         _known(settings, {"model", "roll_amplitude_deg", "bilge_keel_length_m", "bilge_keel_breadth_m",
-                          "out_of_range"})
+                          "out_of_range", "a44_kgm2"})
         out_of_range = settings.get("out_of_range", "raise")
         if out_of_range not in ("raise", "warn"):
             raise ForceSettingError(f"{WHERE}out_of_range: got {out_of_range!r}, expected 'raise' or 'warn'")
@@ -76,8 +101,8 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, a44: floa
         if ship is None:
             raise ForceSettingError(f"{WHERE}model 'ikeda' needs the ship's particulars (build from a ShipCondition)")
         h = ship.hydrostatics
-        a44_used = a44 or 0.0
-        omega = math.sqrt(c44 / (i44 + a44_used))
+        nat = _natural_roll(i44, c44, a44, database, settings)
+        omega = nat.omega
         ikeda = ikeda_simplified_roll_damping(
             length=h.lpp, beam=h.beam, draft=h.draft, block_coefficient=h.cb, midship_coefficient=h.cm,
             og=h.draft - ship.kg, roll_frequency=omega,
@@ -89,7 +114,9 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, a44: floa
             density=context.rho, gravity=context.g, out_of_range=out_of_range)
         b = ikeda.coefficients()
         info = {"roll_frequency_rad_s": omega, "roll_amplitude_rad": ikeda.roll_amplitude,
-                "damping_ratio": ikeda.damping_ratio(virtual_inertia=i44 + a44_used, restoring=c44)}
+                "a44_kgm2": nat.added_inertia, "virtual_inertia_kgm2": nat.virtual_inertia,
+                "natural_roll": nat.describe(),
+                "damping_ratio": ikeda.damping_ratio(virtual_inertia=nat.virtual_inertia, restoring=c44)}
     b1, b2, b3 = (float(x) for x in b)
     return ForceModel(name="roll_damping", kernel=kernel, params=(b1, b2, b3),
                       settings={"model": model, "b1_Nms": b1, "b2_Nms2": b2, "b3_Nms3": b3, **info})

@@ -150,13 +150,29 @@ def panel_resolved_omega(radius_max: float, g: float = G) -> float:
     return math.sqrt(2.0 * math.pi * g / (8.0 * radius_max))
 
 
-def default_omegas(lpp: float, n: int = 30, g: float = G) -> np.ndarray:
+#: the default band starts at this fraction of the roll natural frequency (or lower)
+ROLL_BAND_FRACTION = 0.5
+
+
+def default_omegas(lpp: float, n: int = 30, g: float = G, *, roll_frequency: float | None = None) -> np.ndarray:
     """Default frequency set for a ship of length ``lpp`` (m): ``n`` equally spaced
-    frequencies from wavelength 8 Lpp down to Lpp/12, rad/s (KCS: 0.18..1.79). The low end
-    is where the damping of a ship has fallen to a small part of its peak, the high end
-    takes the damping far enough down its decay for the impulse response K(t), while its
-    wavelength (19 m for KCS) stays above 8 median panel radii of a 3k library mesh."""
+    frequencies, rad/s, from the lower of wavelength 8 Lpp and ``ROLL_BAND_FRACTION`` x
+    the natural roll frequency ``roll_frequency`` (rad/s, when given), up to wavelength
+    Lpp/12 (KCS design: 0.086..1.79).
+
+    The low end puts the roll resonance inside the band with room below it, so that
+    A44 and B44 at resonance are interpolated, not extrapolated, and covers the low
+    encounter frequencies of following and quartering seas down to half the roll
+    frequency (parametric roll at 2:1 in following seas has omega_e = 2 omega_n, and the
+    slow components of an irregular following sea reach far below it); below wavelength
+    8 Lpp the heave and pitch damping have fallen to a small part of their peak. The
+    high end takes the damping far enough down its decay for the impulse response K(t),
+    while its wavelength (19 m for KCS) stays above 8 median panel radii of a 3k library
+    mesh.
+    """
     w_lo = math.sqrt(2 * math.pi * g / (8.0 * lpp))
+    if roll_frequency is not None:
+        w_lo = min(w_lo, ROLL_BAND_FRACTION * float(roll_frequency))
     w_hi = math.sqrt(2 * math.pi * g / (lpp / 12.0))
     return np.linspace(w_lo, w_hi, n)
 

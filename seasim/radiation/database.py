@@ -54,13 +54,13 @@ from seasim.radiation.state_space import RadiationStateSpace, damping_r2, fit_st
 from seasim.radiation.variables import DOF_NAMES, FK_CHECK_ONLY_NOTE, VARIABLES, bemio_path
 
 __all__ = ["compute_database", "write_database", "read_database", "cache_key", "cache_dirs",
-           "shipped_dir", "find_cached", "radiation_database", "ship_radiation_database", "state_space_of",
+           "shipped_dir", "find_cached", "cached_ship_database", "radiation_database", "ship_radiation_database", "state_space_of",
            "refit_state_space",
            "DEFAULT_HEADINGS", "DEFAULT_N_OMEGA", "DEFAULT_RESOLUTION", "FORMAT_VERSION"]
 
 FORMAT_VERSION = 1
 DEFAULT_RESOLUTION = "3k"
-DEFAULT_N_OMEGA = 30
+DEFAULT_N_OMEGA = 40
 #: headings 0 (following) .. pi (head) every 30 deg: a port-starboard symmetric hull needs no more
 DEFAULT_HEADINGS = np.radians(np.arange(0.0, 181.0, 30.0))
 
@@ -85,12 +85,8 @@ def compute_database(mesh: HullMesh, pose: MeanPose, cog, *, omegas, headings, r
                      "impulse_response_tail": f"B_N (omega_N/omega)^p to {ir.tail_factor:g} omega_N "
                                               "(see seasim.radiation.impulse_response)",
                      "lid": int(bool(lid)), "format_version": FORMAT_VERSION})
-    # ERA on K(t) here (fast on any hull); the shipped databases are refitted in the frequency
-    # domain by tools/build_bem_databases.py (refit_state_space), which is slow on some hulls
-    ss = fit_state_space(ir.time, ir.K, r2_target=0.999)
-    damping_r2(ss, ds.omega.values, ds.radiation_damping.values)
-    _put_state_space(ds, ss)
-    ds.attrs.update({"state_space_method": ss.notes, "state_space_dt_fit_s": ss.dt_fit})
+    # the frequency-domain fit to A(omega), B(omega) (ERA on K(t) below MIN_OMEGA_FREQUENCY_FIT)
+    refit_state_space(ds)
     if key is not None:
         ds.attrs["cache_key"] = key
     return annotate(ds)
@@ -294,7 +290,8 @@ def radiation_database(hull_name: str, loading=None, resolution: str = DEFAULT_R
     :class:`~hulls.library.LoadingCondition`, or None for the first one), reused from the
     shipped folder or the user cache when its key matches, else computed and saved.
 
-    omegas : rad/s (default :func:`~seasim.radiation.bem.default_omegas` of Lpp, ``n_omega``).
+    omegas : rad/s (default :func:`~seasim.radiation.bem.default_omegas` of Lpp, ``n_omega``
+    and the loading's roll frequency estimate).
     headings : rad (default 0..pi every 30 deg). pose : the mean pose (default the loading's
     draft and trim; the equilibrium solver's pose can be passed here). CG at (LCG, 0, KG),
     LCG defaulting to the LCB at the draft.
@@ -320,9 +317,12 @@ def radiation_database(hull_name: str, loading=None, resolution: str = DEFAULT_R
     cog = np.array([float(lcg), 0.0, float(loading.kg)])
     extra = {"hull": hull_name, "resolution": resolution, "loading": loading.name,
              "kg_m": float(loading.kg), "lcg_m": float(lcg), "trim_m": float(loading.trim)}
+    hp = particulars(hull.mesh, draft=float(loading.draft), lpp=hull.lpp)
+    w_roll = _ship_roll_frequency(rho * hp.volume, float(loading.kxx), hp.volume, hp.km_t - float(loading.kg),
+                                  rho, g)
     return _cached_or_computed(hull.mesh, hull_name, lpp, pose, cog, extra, omegas=omegas, n_omega=n_omega,
                                headings=headings, rho=rho, g=g, force=force, output=output,
-                               progress=progress, return_path=return_path)
+                               progress=progress, return_path=return_path, roll_frequency=w_roll)
 
 
 def ship_radiation_database(ship, *, omegas=None, n_omega: int = DEFAULT_N_OMEGA, headings=None,
@@ -336,14 +336,38 @@ def ship_radiation_database(ship, *, omegas=None, n_omega: int = DEFAULT_N_OMEGA
     cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
     extra = {"hull": ship.hull.name, "resolution": ship.hull.resolution, "loading": ship.loading_name or "scenario",
              "kg_m": float(ship.kg), "lcg_m": float(ship.lcg), "trim_m": float(ship.trim)}
+    w_roll = _ship_roll_frequency(ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), g)
     return _cached_or_computed(ship.mesh, ship.hull.name, lpp, pose, cog, extra, omegas=omegas, n_omega=n_omega,
                                headings=headings, rho=float(ship.rho), g=g, force=force, output=output,
-                               progress=progress, return_path=return_path)
+                               progress=progress, return_path=return_path, roll_frequency=w_roll)
+
+
+def _ship_roll_frequency(mass: float, kxx: float, volume: float, gm: float, rho: float, g: float) -> float | None:
+    """The roll frequency estimate (no database) that sets the low end of the default band."""
+    if not (gm > 0 and kxx > 0):
+        return None
+    from seasim.damping.natural_roll import natural_roll
+
+    return natural_roll(dry_inertia=mass * kxx**2, restoring=rho * g * volume * gm).omega
+
+
+def cached_ship_database(ship, *, n_omega: int = DEFAULT_N_OMEGA, g: float = G):
+    """The radiation database of ``ship`` at the default frequencies and headings if one is
+    shipped or in the user cache (same key), else None; never computes one."""
+    lpp = ship.hull.lpp or float(np.ptp(ship.mesh.vertices[:, 0]))
+    pose = MeanPose.from_draft_trim(float(ship.draft), float(ship.trim), lpp)
+    cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
+    omegas = default_omegas(lpp, n_omega, g, roll_frequency=_ship_roll_frequency(
+        ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), g))
+    key = cache_key(mesh_hash(ship.mesh), pose, cog, omegas, DEFAULT_HEADINGS, float(ship.rho), g)
+    hit = find_cached(key, cache_dirs())
+    return None if hit is None else read_database(hit)
 
 
 def _cached_or_computed(mesh, name, lpp, pose, cog, extra, *, omegas, n_omega, headings, rho, g, force,
-                        output, progress, return_path):
-    omegas = default_omegas(lpp, n_omega, g) if omegas is None else np.asarray(omegas, float)
+                        output, progress, return_path, roll_frequency=None):
+    omegas = (default_omegas(lpp, n_omega, g, roll_frequency=roll_frequency) if omegas is None
+              else np.asarray(omegas, float))
     headings = DEFAULT_HEADINGS if headings is None else np.asarray(headings, float)
     key = cache_key(mesh_hash(mesh), pose, cog, omegas, headings, rho, g)
     hit = None if force else find_cached(key, ([Path(output).parent] if output else []) + cache_dirs())

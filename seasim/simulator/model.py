@@ -187,6 +187,7 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
     # listed in: build them after the others (the tank, then the damping), with the
     # hydrodynamic a44 only (not the tank's own coupling term)
     hydro_a44 = 0.0
+    hydro_database = None   # the radiation database, whose A44(omega) fixes the roll frequency
     order = {"anti_roll_tank": 1, "roll_damping": 2}
     for name in sorted(forces, key=lambda n: order.get(n, 0)):
         module = force_module(name)
@@ -194,6 +195,8 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
         kwargs = {}
         if name in order and hydro_a44 != 0.0:
             kwargs["a44"] = hydro_a44
+        if name == "roll_damping" and hydro_database is not None:
+            kwargs["database"] = hydro_database
         if name == "diffraction":
             kwargs["mean_yaw"] = -float(heading)
         if name == "autopilot":
@@ -204,6 +207,8 @@ def build_simulation(ship=None, waves=None, *, context: ForceContext | None = No
             added = added + model.added_mass
             if name not in order:
                 hydro_a44 = float(added[3, 3])
+                if "database" in settings:
+                    hydro_database = settings["database"]
         models.append(model)
     m_rb = np.zeros((6, 6))
     m_rb[:3, :3] = context.mass * np.eye(3)

@@ -29,14 +29,15 @@ def test_box_released_at_equilibrium_stays_there(box_ship):
 
 
 def test_kcs_released_at_equilibrium_stays_there(kcs_ship):
-    # KCS 1k (its decimated mesh is slightly asymmetric: TCB = 0.012 m, so it floats at a
-    # 1.1 deg heel, which the heel-free equilibrium finds).  Heave/pitch/roll free; drift bound
-    # 1e-9 m, 1e-9 rad over 60 s (measured: 2e-14 m, 1.3e-15 rad).
+    # KCS 1k: the library mesh is exactly port-starboard symmetric, so the heel-free
+    # equilibrium is upright (below 1e-9 rad).  Heave/pitch/roll free; drift bound
+    # 1e-9 m, 1e-9 rad over 60 s.
     sim = build_simulation(kcs_ship, None, dofs=("heave", "roll", "pitch"), dt=0.1, duration=60.0,
                            force_settings=NO_DAMPING)
     res = run_simulation(sim)
     drift = np.abs(res.states[:, :6] - res.states[0, :6]).max(axis=0)
     assert drift[2] < 1e-9 and drift[3:5].max() < 1e-9, drift
+    assert abs(res.states[0, 3]) < 1e-9, f"list {math.degrees(res.states[0, 3]):.3g} deg"
 
 
 def hydrostatic_energy(hull, state, cg_body, mass, rho=1025.0, g=G):

@@ -17,10 +17,10 @@ G = 9.80665
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not DATABASE.is_file(), reason="KCS 3k radiation database not built (seasim bem kcs)")
 def test_kcs_roll_decay_period_with_radiation_memory():
     from seasim.radiation.database import read_database
 
+    assert DATABASE.is_file(), "the shipped KCS 3k database is missing: python tools/build_bem_databases.py kcs"
     ds = read_database(DATABASE)
     ship = ship_from_spec(ShipSpec(hull="kcs", resolution="3k", loading="design"))
     zeta = 0.02
@@ -40,15 +40,11 @@ def test_kcs_roll_decay_period_with_radiation_memory():
     # measured: 36.163 s vs 36.164 s (dry 33.36 s, with A_inf only 35.43 s).  Bound 0.5 %:
     # the memory fit's R^2 >= 0.99 and the GZ nonlinearity at 3 deg.
     assert analysis.small_amplitude_natural_period == pytest.approx(2 * math.pi / wn, rel=0.005)
-    # damping: the viscous part is zeta of the critical damping with A_inf (how the force
-    # model sets it), so against the true inertia I44 + A44(omega_n) it is a little less;
-    # the wave radiation damping B44 is negligible at omega_n (0.17 rad/s, below the
-    # database's lowest frequency: 4e-6 of critical).  Expected 0.01963, measured 0.01982
-    # (the frequency-domain fit of the shipped database; the earlier kernel fit showed
-    # 0.0213, spurious radiation damping at low frequency).  Bound 3 %: GZ nonlinearity at
-    # 3 deg and the fit's B44 error (1.6 % of its range).
-    a_inf = float(ds["added_mass_inf"].values[3, 3])
+    # damping: the viscous part is zeta of the critical damping with I44 + A44(omega_n) (the
+    # force model takes the natural roll frequency from the database's A44(omega), as the
+    # run has it), plus the wave radiation damping B44(omega_n), negligible at omega_n
+    # (0.17 rad/s).  Bound 3 %: GZ nonlinearity at 3 deg and the fit's B44 error.
     b44 = float(np.interp(wn, omega, ds["radiation_damping"].values[:, 3, 3]))
     critical = 2 * math.sqrt((i44 + np.interp(wn, omega, a44)) * c44)
-    expected = (zeta * 2 * math.sqrt((i44 + a_inf) * c44) + b44) / critical
-    assert analysis.zeta == pytest.approx(expected, rel=0.03)
+    assert sim.settings["force_settings"]["roll_damping"]["roll_frequency_rad_s"] == pytest.approx(wn, rel=1e-9)
+    assert analysis.zeta == pytest.approx(zeta + b44 / critical, rel=0.03)
