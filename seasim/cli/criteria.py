@@ -234,8 +234,8 @@ def run_imo(args: argparse.Namespace, ship, speed: float, speed_src: str) -> dic
     from seasim.criteria import CriteriaInputError
     from seasim.criteria.imo import constants as C
     from seasim.criteria.imo.level1 import default_gm_in_wave, imo_level1
-    from seasim.criteria.imo.level2 import imo_level2_first_check, roll_period_from_loading
-    from seasim.criteria.imo.second_check import imo_level2_second_check_for_ship
+    from seasim.criteria.imo.level2 import imo_level2_first_check
+    from seasim.criteria.imo.second_check import imo_level2_second_check_for_ship, natural_roll_period_of_ship
     from seasim.criteria.imo.second_check_settings import FAST_SETTINGS, SecondCheckSettings
 
     for name in ("bilge_keel_length", "bilge_keel_breadth"):
@@ -252,7 +252,7 @@ def run_imo(args: argparse.Namespace, ship, speed: float, speed_src: str) -> dic
     if args.roll_period is not None:
         T, t_src = float(args.roll_period), "--roll-period"
     else:
-        T, t_src = roll_period_from_loading(gm_calm=lv1.gm, kxx=ship.kxx, beam=hull.beam)
+        T, t_src = natural_roll_period_of_ship(ship)
     hook = default_gm_in_wave(ship.mesh, draft=ship.draft, kg=ship.kg, min_wave_length=float(C.WAVE_CASE_LENGTH.min()))
     lv2 = imo_level2_first_check(gm_calm=lv1.gm, r_pr=lv1.r_pr, service_speed=speed, roll_period=T, gm_in_wave=hook,
                                  lcg=ship.lcg, roll_period_source=t_src)

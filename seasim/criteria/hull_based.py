@@ -206,15 +206,22 @@ class HullBasedCriteria:
     abs_verdict: AbsVerdict
     gm_calls: list
     severity: list = dataclasses.field(default_factory=list)
+    roll_periods: dict = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return {"hull": self.hull_name, "gm_method": self.method, "service_speed_m_s": self.service_speed,
                 "gm_calm_m": self.gm_calm, "abs": self.abs_verdict.to_dict(),
-                "gm_in_waves_used": self.gm_calls, "severity": [s.to_dict() for s in self.severity]}
+                "gm_in_waves_used": self.gm_calls, "severity": [s.to_dict() for s in self.severity],
+                "roll_periods": self.roll_periods}
 
     def report(self, *, include_abs: bool = True) -> str:
         lines = [f"Hull-based criteria for {self.hull_name}: GM_0 = KM(mesh) - KG = {self.gm_calm:.4g} m, "
-                 f"GM in waves by the {self.method} method, service speed {self.service_speed:.4g} m/s", ""]
+                 f"GM in waves by the {self.method} method, service speed {self.service_speed:.4g} m/s"]
+        if self.roll_periods:
+            r = self.roll_periods
+            lines.append(f"Roll period used by the criteria: {r['used_s']:.4g} s ({r['used_source']}); the ship's "
+                         f"natural roll period {r['natural_s']:.4g} s ({r['natural_source']})")
+        lines.append("")
         for c in self.gm_calls:
             g = np.array(c["gm_m"])
             lines.append(f"  GM on lambda = {c['wave_length_m']:.2f} m, h_w = {c['wave_height_m']:.3f} m: "
@@ -258,6 +265,14 @@ def hull_based_criteria(ship, *, service_speed: float, method: str = "mesh", run
     if run_severity:
         severity = [ship_severity(ship, c, acceptance_angle=acceptance_angle, n_crests=n_crests,
                                   duration=severity_duration) for c in verdict.checks if c.wave_height is not None]
+    from seasim.damping.natural_roll import natural_roll_of_ship
+
+    nat = natural_roll_of_ship(ship)
+    if roll_period is None:
+        used, used_src = 0.8 * ship.hull.beam / math.sqrt(ship.gm), "eq 26, T_0 = 0.8 B / sqrt(GM_0), the criterion's"
+    else:
+        used, used_src = float(roll_period), "given"
+    periods = {"used_s": used, "used_source": used_src, "natural_s": nat.period, "natural_source": nat.describe()}
     return HullBasedCriteria(hull_name=ship.hull.name, method=method, service_speed=float(service_speed),
                              gm_calm=float(ship.gm), abs_verdict=verdict, gm_calls=list(gm_range.calls),
-                             severity=severity)
+                             severity=severity, roll_periods=periods)

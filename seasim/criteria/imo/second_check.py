@@ -280,6 +280,33 @@ def build_gz_table(ship, settings: SecondCheckSettings | None = None, *, length:
                                           progress=progress)
 
 
+def is_code_roll_period(*, beam: float, draft: float, waterline_length: float, gm: float) -> float:
+    """The 2008 IS Code's roll period formula (part A, 2.3.4, the weather criterion's T_r), s:
+    T = 2 C B / sqrt(GM), C = 0.373 + 0.023 B/d - 0.043 L_wl/100 (lengths in m)."""
+    b = require_positive("beam", beam, "m")
+    d = require_positive("draft", draft, "m")
+    lwl = require_positive("waterline_length", waterline_length, "m")
+    gm = require_positive("gm", gm, "m", "The roll period needs GM > 0.")
+    return 2.0 * (0.373 + 0.023 * b / d - 0.043 * lwl / 100.0) * b / math.sqrt(gm)
+
+
+def natural_roll_period_of_ship(ship) -> tuple[float, str]:
+    """(T_phi s, a line saying where it came from) for the second check of ``ship``: the
+    natural roll period with I44 + A44(omega_n) (:func:`seasim.damping.natural_roll.
+    natural_roll_of_ship`: the ship's shipped or cached radiation database, else the
+    stated estimate), with the IS Code T_r formula and the dry-gyradius period printed
+    for comparison."""
+    from seasim.damping.natural_roll import natural_roll_of_ship
+
+    nat = natural_roll_of_ship(ship)
+    tr = is_code_roll_period(beam=ship.hull.beam, draft=ship.draft, waterline_length=ship.hydrostatics.lwl,
+                             gm=ship.gm)
+    dry = 2.0 * math.pi * ship.kxx / math.sqrt(C.G_IMO * ship.gm)
+    return nat.period, (f"T_phi = {nat.period:.4g} s, the natural roll period: {nat.describe()}; for comparison "
+                        f"the IS Code formula T_r = 2 C B / sqrt(GM) gives {tr:.4g} s and the dry inertia "
+                        f"2 pi kxx / sqrt(g GM) {dry:.4g} s")
+
+
 def ikeda_roll_damping_for_ship(ship, *, roll_period: float, settings: SecondCheckSettings | None = None,
                                 bilge_keel_length: float = 0.0, bilge_keel_breadth: float = 0.0):
     """``damping(speed) -> RollDamping`` for ``ship``: the simplified Ikeda method
@@ -329,12 +356,12 @@ def imo_level2_second_check_for_ship(ship, *, service_speed: float, roll_period:
                                      table_progress=None, roll_period_source: str | None = None
                                      ) -> ImoLevel2SecondCheck:
     """C2 for a :class:`seasim.ship.ShipCondition`: L = L_pp, GM = KM(mesh) - KG, T_phi
-    given or 2 pi kxx / sqrt(g GM) (dry inertia, as the first check's default), the
-    mesh-method GZ table and the damping of ``settings``."""
+    given or the natural roll period with I44 + A44(omega_n)
+    (:func:`natural_roll_period_of_ship`, which also prints the IS Code T_r formula's),
+    the mesh-method GZ table and the damping of ``settings`` (Ikeda at 2 pi / T_phi)."""
     s = settings if settings is not None else SecondCheckSettings()
     if roll_period is None:
-        T = 2.0 * math.pi * ship.kxx / math.sqrt(C.G_IMO * ship.gm)
-        src = "T_phi = 2 pi kxx / sqrt(g GM) (dry inertia)"
+        T, src = natural_roll_period_of_ship(ship)
     else:
         T = require_positive("roll_period", roll_period, "s")
         src = f"T_phi {T:.4g} s from {roll_period_source or 'the caller'}"

@@ -146,3 +146,34 @@ def test_bad_inputs_name_the_field():
         reference_case(bilge_keel_breadth=0.0)
     with pytest.raises(ValueError, match="block_coefficient"):
         reference_case(block_coefficient=65.0)
+
+
+def test_lift_damping_grows_with_speed_and_with_the_lever_of_g_above_the_lift_centre():
+    # Ikeda's hull lift B_L = (rho/2) L d U k_N l_0 l_R [1 - 1.4 OG/l_R + 0.7 OG^2/(l_0 l_R)],
+    # OG positive downwards: linear in U, and the lever of the lift (acting about l_R = 0.5 d
+    # below the waterline) grows as G rises above it, so a ship with G above the waterline
+    # (OG < 0) has more lift damping than one with G as far below (OG > 0).
+    a, b = reference_case(speed=4.0), reference_case(speed=8.0)
+    assert b.lift_hat == pytest.approx(2.0 * a.lift_hat, rel=1e-12)
+    high, low = reference_case(speed=8.0, og=-0.2 * D_REF), reference_case(speed=8.0, og=0.2 * D_REF)
+    assert high.lift_hat > 2.0 * low.lift_hat > 0.0
+    # the bracket's minimum is at OG = l_0 = 0.3 d (0.58 of its OG = 0 value)
+    ogs = np.linspace(-0.5, 0.8, 131) * D_REF
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", IkedaRangeWarning)
+        lifts = [reference_case(speed=8.0, og=og, out_of_range="warn").lift_hat for og in ogs]
+    assert ogs[int(np.argmin(lifts))] == pytest.approx(0.3 * D_REF, abs=0.011 * D_REF)
+
+
+def test_speed_terms_use_the_roll_frequency_and_the_forward_speed():
+    # the eddy reduction depends on K = omega L / U only: doubling omega and U together
+    # leaves the factor (so the U = 0 eddy ratio to the moving one) unchanged; the
+    # friction factor 1 + 4.1 U / (omega L) likewise
+    w = reference_case().roll_frequency
+    pairs = [(reference_case(roll_frequency=f * w, out_of_range="warn"),
+              reference_case(roll_frequency=f * w, speed=f * 5.0, out_of_range="warn")) for f in (1.0, 1.5)]
+    (s1, m1), (s2, m2) = pairs
+    assert m1.eddy_hat / s1.eddy_hat == pytest.approx(m2.eddy_hat / s2.eddy_hat, rel=1e-12)
+    assert m1.friction_hat / s1.friction_hat == pytest.approx(m2.friction_hat / s2.friction_hat, rel=1e-12)
+    # at service speed the eddy term has all but gone (K = 0.04 omega L / U ~ 1 here)
+    assert m1.eddy_hat < 0.5 * s1.eddy_hat
