@@ -65,6 +65,9 @@ def test_hull_based_criteria_report_and_json(kcs):
     assert d["severity"][0]["acceptance_angle_deg"] == pytest.approx(25.0)
     text = r.report()
     assert "Severity criterion" in text and "acceptance angle 25.0 deg" in text
+    # the criterion's own period (eq 26) is used and printed with the ship's natural one
+    assert r.roll_periods["used_s"] == pytest.approx(0.8 * kcs.hull.beam / math.sqrt(kcs.gm), rel=1e-12)
+    assert "natural roll period" in text and r.roll_periods["natural_s"] > r.roll_periods["used_s"]
     # measured: the mesh-method surface of the KCS (GM < 0 on the crest) makes the roll
     # pass the vanishing angle; the verdict must follow the numbers, whatever they are
     assert s.verdict.startswith("CAPSIZE") == s.numerical.capsized

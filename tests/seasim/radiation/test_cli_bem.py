@@ -32,6 +32,18 @@ def test_bem_command_writes_the_database(tmp_path, monkeypatch, capsys):
     assert np.allclose(np.degrees(ds.heading.values), [90.0, 180.0])
 
 
+def test_a_new_hull_gets_the_frequency_domain_state_space_fit(tmp_path, monkeypatch, capsys):
+    # 8 frequencies (MIN_OMEGA_FREQUENCY_FIT) are enough for the rational fit to A and B
+    monkeypatch.setenv("SEASIM_CACHE", str(tmp_path / "cache"))
+    out = tmp_path / "box8.h5"
+    args = _parser().parse_args(["bem", "box", "--resolution", "1k", "--omega", "0.3", "1.7", "8",
+                                 "--headings", "180", "-o", str(out), "--quiet"])
+    assert args.func(args) == 0
+    from seasim.radiation.database import read_database
+    ds = read_database(out)
+    assert ds.attrs["state_space_method"].startswith("frequency-domain fit"), ds.attrs["state_space_method"]
+
+
 @pytest.mark.parametrize("argv, field", [
     (["--omega", "1.2", "0.4", "3"], "--omega"),
     (["--omega", "a", "1", "3"], "--omega"),

@@ -27,7 +27,7 @@ def _loading_cog(hull):
     return lc, np.array([lcg, 0.0, lc.kg])
 
 
-@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246"])
+@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246", "s175"])
 def test_shipped_database_matches_a_fresh_computation(name):
     # Same key (mesh hash, pose, CG, frequencies, headings, rho, g) -> same coefficients.
     # Capytaine is deterministic on one machine, but multi-threaded BLAS/OpenMP reductions
@@ -36,8 +36,7 @@ def test_shipped_database_matches_a_fresh_computation(name):
     # thousand times below any physical change (a 1 mm draft change moves A33 by ~1e-4).
     from hulls.library import load_hull
     path = shipped_dir() / f"{name}-3k.h5"
-    if not path.is_file():
-        pytest.skip(f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name})")
+    assert path.is_file(), f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name})"
     shipped = read_database(path)
     hull = load_hull(name, shipped.attrs["resolution"])
     lc, cog = _loading_cog(hull)

@@ -16,7 +16,7 @@ max |A_ij - A_inf,ij|), both checked at every frequency:
   itself 16 %), KCS surge-pitch 5 %; KCS surge-heave (a small coupling of the slightly
   fore-aft asymmetric hull, max |B_13| = 2 % of sqrt(max B_11 max B_33)) is not checked.
 
-``python tools/build_bem_databases.py kcs dtc tanker246 --refit-state-space`` prints the
+``python tools/build_bem_databases.py kcs dtc tanker246 s175 --refit-state-space`` prints the
 errors per pair.
 """
 
@@ -42,7 +42,7 @@ def _database(name):
     return read_database(path)
 
 
-@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246"])
+@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246", "s175"])
 def test_state_space_reproduces_the_coefficients(name):
     ds = _database(name)
     ss = state_space_of(ds)
@@ -60,7 +60,7 @@ def test_state_space_reproduces_the_coefficients(name):
         assert err_b <= tol and err_a <= tol, (name, i, j, err_b, err_a)
 
 
-@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246"])
+@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246", "s175"])
 def test_state_space_is_stable_and_passive(name):
     ds = _database(name)
     ss = state_space_of(ds)
