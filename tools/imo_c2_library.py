@@ -8,8 +8,8 @@
 
 Prints one markdown row per hull and seed: GM, T_phi, level-1 dGM/GM against R_PR,
 C1, the seven C2 terms, C2 and the level-2 verdict, and the wall time. No bilge keels
-(A_k = 0; the library has none), T_phi = 2 pi kxx / sqrt(g GM) (dry inertia), the
-first loading condition of each hull, 3k meshes. Service speeds: the hulls' design
+(A_k = 0; the library has none), T_phi the natural roll period with I44 + A44(omega_n)
+from the shipped database (``natural_roll_period_of_ship``), the first loading condition of each hull, 3k meshes. Service speeds: the hulls' design
 speeds (KCS 24 kn, DTC 25 kn, S175 22 kn, Fn ~ 0.22-0.27; the tanker's 15 kn is an
 estimate).
 """
@@ -23,8 +23,8 @@ import time
 from hulls.library import load_hull
 from seasim.criteria.imo import constants as C
 from seasim.criteria.imo.level1 import default_gm_in_wave, imo_level1
-from seasim.criteria.imo.level2 import imo_level2_first_check, roll_period_from_loading
-from seasim.criteria.imo.second_check import imo_level2_second_check_for_ship
+from seasim.criteria.imo.level2 import imo_level2_first_check
+from seasim.criteria.imo.second_check import imo_level2_second_check_for_ship, natural_roll_period_of_ship
 from seasim.criteria.imo.second_check_settings import FAST_SETTINGS, SecondCheckSettings
 from seasim.scenario.model import ShipSpec
 from seasim.ship import ship_from_spec
@@ -40,12 +40,12 @@ def one(name: str, settings: SecondCheckSettings, resolution: str, bilge_keel=(0
     v = SERVICE_SPEED_KN[name] * KNOT
     lv1 = imo_level1(ship.mesh, length=hull.lpp, beam=hull.beam, depth=hull.depth, draft=ship.draft, kg=ship.kg,
                      bilge_keel_area=2.0 * bilge_keel[0] * bilge_keel[1], full_load_draft=hull.design_draft or ship.draft, lcg=ship.lcg)
-    T, _ = roll_period_from_loading(gm_calm=lv1.gm, kxx=ship.kxx, beam=hull.beam)
+    T, t_src = natural_roll_period_of_ship(ship)
     hook = default_gm_in_wave(ship.mesh, draft=ship.draft, kg=ship.kg, min_wave_length=float(C.WAVE_CASE_LENGTH.min()))
     lv2 = imo_level2_first_check(gm_calm=lv1.gm, r_pr=lv1.r_pr, service_speed=v, roll_period=T, gm_in_wave=hook,
                                  lcg=ship.lcg)
     c2 = imo_level2_second_check_for_ship(ship, service_speed=v, roll_period=T, settings=settings,
-                                          roll_period_source="2 pi kxx / sqrt(g GM)", bilge_keel_length=bilge_keel[0],
+                                          roll_period_source=t_src, bilge_keel_length=bilge_keel[0],
                                           bilge_keel_breadth=bilge_keel[1])
     terms = " | ".join(f"{t.value:.4f}" for t in c2.terms)
     level2 = "vulnerable" if (lv2.vulnerable and c2.vulnerable) else "not vulnerable"
