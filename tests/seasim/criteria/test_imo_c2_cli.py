@@ -37,5 +37,7 @@ def test_imo_text_report_and_bad_bilge_keel():
     r = _criteria()
     assert r.returncode == 0, r.stderr
     assert "level 2 second check C2" in r.stdout and "C2h(0)" in r.stdout and "IMO VERDICT" in r.stdout
+    # T_phi is the natural roll period (I44 + A44(omega_n)), the IS Code T_r printed beside it
+    assert "the natural roll period" in r.stdout and "IS Code formula T_r" in r.stdout
     bad = _criteria("--bilge-keel-length", "-3")
     assert bad.returncode != 0 and "--bilge-keel-length" in bad.stderr
