@@ -73,7 +73,7 @@ class NaturalRoll:
 
     def describe(self) -> str:
         """One line: the period, the frequency and where A44 came from."""
-        return (f"T_n = {self.period:.4g} s (omega_n {self.omega:.4g} rad/s; I44 + A44(omega_n), "
+        return (f"T_n = {self.period:.4g} s (omega_n {self.omega:.4g} rad/s; I44 + A44, "
                 f"A44/I44 = {self.added_inertia / self.dry_inertia:.3f} from {self.source})")
 
     def to_dict(self) -> dict:
