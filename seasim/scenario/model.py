@@ -237,7 +237,7 @@ def _check_forces(raw: Any, run: dict[str, Any], p: list[str]) -> dict[str, dict
     ikeda_only = ("roll_amplitude_deg", "bilge_keel_length_m", "bilge_keel_breadth_m", "out_of_range")
     wrong = {"fraction_of_critical": ("b1_Nms", "b2_Nms2", "b3_Nms3") + ikeda_only,
              "polynomial": ("zeta", "a44_kgm2") + ikeda_only,
-             "ikeda": ("zeta", "a44_kgm2", "b1_Nms", "b2_Nms2", "b3_Nms3")}[model]
+             "ikeda": ("zeta", "b1_Nms", "b2_Nms2", "b3_Nms3")}[model]
     for key in wrong:
         if key in rd:
             p.append(f"[forces.roll_damping] {key} = {rd[key]!r} does not apply to model = \"{model}\"; remove it "

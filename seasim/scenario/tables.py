@@ -226,7 +226,7 @@ FORCE_TABLES = {
         "model": Field(str, "roll damping model", default="fraction_of_critical", choices=ROLL_DAMPING_MODELS),
         "zeta": Field(float, "fraction_of_critical: fraction of critical roll damping (ABS default 0.05)",
                       minimum=0.0, maximum=1.0, example="0.05"),
-        "a44_kgm2": Field(float, "fraction_of_critical: roll added inertia A44 if no radiation model gives it, kg m^2",
+        "a44_kgm2": Field(float, "fraction_of_critical, ikeda: roll added inertia A44 if no radiation model gives it, kg m^2",
                           minimum=0.0, example="0.0", check=_finite),
         "b1_Nms": Field(float, "polynomial: linear coefficient, N m s", minimum=0.0, example="1.0e7", check=_finite),
         "b2_Nms2": Field(float, "polynomial: quadratic coefficient (p|p|), N m s^2", minimum=0.0, example="0.0",
