@@ -73,8 +73,13 @@ _SS = _HC + "/radiation_damping/state_space"
 # ------------------------------------------------------------------ compute
 def compute_database(mesh: HullMesh, pose: MeanPose, cog, *, omegas, headings, rho: float = RHO_SEA,
                      g: float = G, lid: bool = True, progress: bool = True,
-                     key: str | None = None) -> xr.Dataset:
-    """Capytaine coefficients + K(t) + state-space fit, as one annotated Dataset."""
+                     key: str | None = None, fit: str = "frequency") -> xr.Dataset:
+    """Capytaine coefficients + K(t) + state-space fit, as one annotated Dataset.
+
+    fit: "frequency" (default: the frequency-domain fit to A and B, :func:`refit_state_space`)
+    or "era" (the realisation of K(t), R^2 target 0.999)."""
+    if fit not in ("frequency", "era"):
+        raise BEMInputError(f"fit: got {fit!r}; expected 'frequency' or 'era'.")
     ds = solve_bem(mesh, pose, cog, omegas=omegas, headings=headings, rho=rho, g=g, lid=lid,
                    progress=progress)
     ir = impulse_response(ds.omega.values, ds.radiation_damping.values)
@@ -85,8 +90,13 @@ def compute_database(mesh: HullMesh, pose: MeanPose, cog, *, omegas, headings, r
                      "impulse_response_tail": f"B_N (omega_N/omega)^p to {ir.tail_factor:g} omega_N "
                                               "(see seasim.radiation.impulse_response)",
                      "lid": int(bool(lid)), "format_version": FORMAT_VERSION})
-    # the frequency-domain fit to A(omega), B(omega) (ERA on K(t) below MIN_OMEGA_FREQUENCY_FIT)
-    refit_state_space(ds)
+    if fit == "frequency":   # the fit to A(omega), B(omega) (ERA below MIN_OMEGA_FREQUENCY_FIT)
+        refit_state_space(ds)
+    else:
+        ss = fit_state_space(ir.time, ir.K, r2_target=0.999)
+        damping_r2(ss, ds.omega.values, ds.radiation_damping.values)
+        _put_state_space(ds, ss)
+        ds.attrs.update({"state_space_method": ss.notes, "state_space_dt_fit_s": ss.dt_fit})
     if key is not None:
         ds.attrs["cache_key"] = key
     return annotate(ds)
@@ -317,9 +327,11 @@ def radiation_database(hull_name: str, loading=None, resolution: str = DEFAULT_R
     cog = np.array([float(lcg), 0.0, float(loading.kg)])
     extra = {"hull": hull_name, "resolution": resolution, "loading": loading.name,
              "kg_m": float(loading.kg), "lcg_m": float(lcg), "trim_m": float(loading.trim)}
-    hp = particulars(hull.mesh, draft=float(loading.draft), lpp=hull.lpp)
-    w_roll = _ship_roll_frequency(rho * hp.volume, float(loading.kxx), hp.volume, hp.km_t - float(loading.kg),
-                                  rho, g)
+    w_roll = None
+    if omegas is None:       # the default band starts from the roll frequency estimate
+        hp = particulars(hull.mesh, draft=float(loading.draft), lpp=hull.lpp)
+        w_roll = _ship_roll_frequency(rho * hp.volume, float(loading.kxx), hp.volume, hp.km_t - float(loading.kg),
+                                      rho, g)
     return _cached_or_computed(hull.mesh, hull_name, lpp, pose, cog, extra, omegas=omegas, n_omega=n_omega,
                                headings=headings, rho=rho, g=g, force=force, output=output,
                                progress=progress, return_path=return_path, roll_frequency=w_roll)
@@ -336,7 +348,8 @@ def ship_radiation_database(ship, *, omegas=None, n_omega: int = DEFAULT_N_OMEGA
     cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
     extra = {"hull": ship.hull.name, "resolution": ship.hull.resolution, "loading": ship.loading_name or "scenario",
              "kg_m": float(ship.kg), "lcg_m": float(ship.lcg), "trim_m": float(ship.trim)}
-    w_roll = _ship_roll_frequency(ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), g)
+    w_roll = (None if omegas is not None else
+              _ship_roll_frequency(ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), g))
     return _cached_or_computed(ship.mesh, ship.hull.name, lpp, pose, cog, extra, omegas=omegas, n_omega=n_omega,
                                headings=headings, rho=float(ship.rho), g=g, force=force, output=output,
                                progress=progress, return_path=return_path, roll_frequency=w_roll)

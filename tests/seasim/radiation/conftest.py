@@ -29,7 +29,7 @@ def cylinder_db():
         warnings.simplefilter("ignore")   # the top frequencies are beyond the panel resolution, on purpose
         return compute_database(mesh, MeanPose(heave=-CYL_T), (0.0, 0.0, 0.5 * CYL_T),
                                 omegas=np.linspace(0.1, 3.0, 30), headings=np.radians([0.0, 90.0, 180.0]),
-                                rho=RHO, g=G, progress=False, key="test-cylinder")
+                                rho=RHO, g=G, progress=False, key="test-cylinder", fit="era")
 
 
 @pytest.fixture(scope="session")
