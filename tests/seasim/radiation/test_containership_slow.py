@@ -27,7 +27,7 @@ def _loading_cog(hull):
     return lc, np.array([lcg, 0.0, lc.kg])
 
 
-@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246"])
+@pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246", "s175"])
 def test_shipped_database_matches_a_fresh_computation(name):
     # Same key (mesh hash, pose, CG, frequencies, headings, rho, g) -> same coefficients.
     # Capytaine is deterministic on one machine, but multi-threaded BLAS/OpenMP reductions
