@@ -27,6 +27,7 @@ _COMMAND_MODULES = [
     "seasim.cli.ensemble",
     "seasim.cli.polar",
     "seasim.cli.verify",
+    "seasim.cli.risk",
 ]
 
 
