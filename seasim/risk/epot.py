@@ -59,7 +59,7 @@ from seasim.risk.brute import roll_envelope
 from seasim.risk.errors import RiskInputError, TailNotParetoError, TooFewEventsError, require_confidence
 from seasim.risk.gpd import ad_pvalue, fit_gpd, gpd_sf
 
-__all__ = ["EpotFit", "envelope_peaks", "fit_epot", "epot_rates"]
+__all__ = ["EpotFit", "envelope_peaks", "fit_epot", "fit_epot_envelopes", "epot_rates"]
 
 
 def _run_maxima(env: np.ndarray, u: float) -> np.ndarray:
@@ -140,12 +140,25 @@ def _forward_stop(p: np.ndarray, alpha: float) -> int:
 def fit_epot(records, *, n_min: int = 50, n_max: int = 1000, n_candidates: int = 8, alpha: float = 0.05,
              n_gof: int = 99, n_boot: int = 200, confidence: float = 0.95, seed: int = 0) -> EpotFit:
     """Fit EPOT to roll records (objects with ``phi`` and ``exposure_s``)."""
-    conf = require_confidence(confidence)
     records = list(records)
     if not records:
         raise RiskInputError("records", 0, "at least one roll record", "Simulate an ensemble first.")
     envs = [roll_envelope(r.phi) if r.phi.size > 8 else np.abs(r.phi) for r in records]
     exposure = np.array([r.exposure_s for r in records], dtype=float)
+    return fit_epot_envelopes(envs, exposure, n_min=n_min, n_max=n_max, n_candidates=n_candidates, alpha=alpha,
+                              n_gof=n_gof, n_boot=n_boot, confidence=confidence, seed=seed)
+
+
+def fit_epot_envelopes(envs, exposure, *, n_min: int = 50, n_max: int = 1000, n_candidates: int = 8,
+                       alpha: float = 0.05, n_gof: int = 99, n_boot: int = 200, confidence: float = 0.95,
+                       seed: int = 0) -> EpotFit:
+    """Fit EPOT to envelopes (one array per record, rad) with their exposures (s)."""
+    conf = require_confidence(confidence)
+    envs = [np.asarray(e, dtype=float) for e in envs]
+    exposure = np.asarray(exposure, dtype=float)
+    if len(envs) == 0 or exposure.shape != (len(envs),):
+        raise RiskInputError("exposure", exposure.shape, f"one exposure per envelope ({len(envs)})",
+                             "Give the exposure of each record.")
     total = float(exposure.sum())
     # candidate thresholds: where n_max .. n_min peaks remain among the run maxima above a low level
     base = float(np.median(np.concatenate(envs)))
@@ -184,7 +197,7 @@ def fit_epot(records, *, n_min: int = 50, n_max: int = 1000, n_candidates: int =
     u = float(cand[k])
     n_u, xi, sg = fits[k]
     boot = np.empty((int(n_boot), 3))
-    idx = np.arange(len(records))
+    idx = np.arange(len(envs))
     for b in range(int(n_boot)):
         pick = rng.choice(idx, size=idx.size, replace=True)
         y = np.concatenate([_run_maxima(envs[i], u) for i in pick]) - u
