@@ -4,19 +4,24 @@ an upcrossing goes on to a (from restarts).
 
 After Belenky et al.:
 
-1. non-rare part: the upcrossings of |phi| through phi_i in the records (time t_j,
-   side s_j = sign(phi), rate d|phi|/dt = v_j > 0, interpolated between samples);
+1. non-rare part: the upcrossings of |phi| through phi_i in the records, each taken at
+   the last sample before it (time t_j, side s_j = sign(phi), |phi_j| < phi_i, rate
+   d|phi|/dt = v_j > 0): the restart state is then exactly a state of the record, not an
+   interpolation, and a restart with the observed rate reproduces the record;
    lambda_i = N_i / T;
 2. rare part: at each upcrossing the model is restarted from the ship's state at t_j
-   (phi = s_j phi_i) with the wave continuing as in the realisation and the roll rate
-   perturbed, s_j v; bisection on v gives the critical rate v_c,j, the smallest rate at
-   which the excursion reaches a before |phi| falls back below phi_i (or within one
-   natural period); v_c = inf if no rate up to ``max_rate_factor`` times the
-   free-oscillation estimate reaches a;
-3. the rates v_j at upcrossings follow a Rayleigh distribution F (Rice: exact for a
-   Gaussian roll, the distribution of the rate at an upcrossing does not depend on the
-   level), fitted by maximum likelihood (sigma^2 = sum v_j^2 / 2N);
-   P(reach a | upcrossing) = mean_j (1 - F(v_c,j));
+   with the wave continuing as in the realisation and the roll rate perturbed, s_j v;
+   bisection on v gives the critical rate v_c,j, the smallest rate at which the
+   excursion reaches a before |phi| falls back below |phi_j| (or within one natural
+   period); v_c = inf if no rate up to ``max_rate_factor`` times the free-oscillation
+   estimate reaches a;
+3. P(reach a | upcrossing) = P(v > v_c), two ways (``probability``):
+   "metric" (default): the metric y_j = v_j - v_c,j of each upcrossing (> 0: it reached
+   a); a generalized Pareto tail is fitted to the largest ``tail_fraction`` of the y_j
+   (at least 30) and P(y > 0) read from it (the count where y > 0 is inside the data);
+   "rayleigh": the rates v_j follow a Rayleigh distribution F (Rice: exact for a
+   Gaussian roll), fitted by maximum likelihood (sigma^2 = sum v_j^2 / 2N), and
+   P = mean_j (1 - F(v_c,j)), which treats v_j as independent of v_c,j;
 4. rate = lambda_i P.
 
 Interval: bootstrap over the records (resampled with replacement: lambda_i, the
@@ -24,12 +29,13 @@ Rayleigh fit and the mean over the resampled upcrossings recomputed; percentile)
 
 Assumptions and where it fails:
 
-* the rate at upcrossing is independent of the wave state that sets v_c (step 3 uses
-  the marginal F for every upcrossing); a wave that drives the roll up also raises
-  v_j, so the estimate errs where roll rate and excitation are strongly correlated;
-* F is Rayleigh: good for a near-Gaussian roll at phi_i, poor where the roll is
-  strongly non-Gaussian already at phi_i (the Kolmogorov-Smirnov p-value of the fit is
-  returned as a diagnostic);
+* "rayleigh" assumes the rate at upcrossing independent of the wave state that sets
+  v_c; on the validation model (docs/risk.md) that overestimates the rate by a factor
+  1.4 at 24 deg to 4 at 28 deg (the roll driven up by the wave has both a larger v and
+  a larger v_c), which is why "metric", keeping each pair (v_j, v_c,j), is the default;
+  the Kolmogorov-Smirnov p-value of the Rayleigh fit is returned as a diagnostic;
+* "metric" assumes the upper tail of y is GPD down to y = 0 (the same extrapolation as
+  EPOT, in a better-behaved variable);
 * phi_i must be high enough that upcrossings are independent events and the restart
   (one excursion) sees the whole way to a, and low enough to give many upcrossings:
   :class:`~seasim.risk.errors.TooFewEventsError` below ``n_min`` upcrossings;
@@ -55,8 +61,9 @@ __all__ = ["Upcrossings", "upcrossing_states", "critical_rates", "SplitTime", "s
 
 @dataclasses.dataclass(frozen=True)
 class Upcrossings:
-    """Upcrossings of |phi| through ``level`` in records: record index, time in the
-    realisation's clock [s], side (+1/-1), rate d|phi|/dt [rad/s]."""
+    """Upcrossings of |phi| through ``level`` in records, each at the last sample before
+    it (the restart state, exactly as integrated): record index, time in the
+    realisation's clock [s], side (+1/-1), rate d|phi|/dt [rad/s] and |phi| < level."""
 
     level: float
     record: np.ndarray
@@ -65,25 +72,26 @@ class Upcrossings:
     side: np.ndarray
     rate: np.ndarray
     exposure_s: np.ndarray   # per record
+    start: np.ndarray        # |phi| at the restart sample, rad
 
 
 def upcrossing_states(records, level: float) -> Upcrossings:
-    rec_i, real, t, side, rate = [], [], [], [], []
+    rec_i, real, t, side, rate, start = [], [], [], [], [], []
     for i, r in enumerate(records):
         a = np.abs(r.phi)
         k = np.nonzero((a[:-1] < level) & (a[1:] >= level))[0]
-        f = (level - a[k]) / (a[k + 1] - a[k])
         s = np.sign(r.phi[k + 1])
-        v = s * (r.rate[k] + f * (r.rate[k + 1] - r.rate[k]))
-        ok = v > 0
+        v = s * r.rate[k]
+        ok = (v > 0) & (np.sign(r.phi[k]) == s)
         rec_i.append(np.full(ok.sum(), i))
         real.append(np.full(ok.sum(), r.realisation))
-        t.append(r.t0_s + (k[ok] + f[ok]) * r.dt)
+        t.append(r.t0_s + k[ok] * r.dt)
         side.append(s[ok])
         rate.append(v[ok])
+        start.append(a[k[ok]])
     cat = (lambda x: np.concatenate(x) if x else np.empty(0))
     return Upcrossings(float(level), cat(rec_i).astype(int), cat(real).astype(int), cat(t), cat(side), cat(rate),
-                       np.array([r.exposure_s for r in records], dtype=float))
+                       np.array([r.exposure_s for r in records], dtype=float), cat(start))
 
 
 def critical_rates(model: RollModel, up: Upcrossings, angle: float, *, max_rate_factor: float = 8.0,
@@ -105,9 +113,11 @@ def critical_rates(model: RollModel, up: Upcrossings, angle: float, *, max_rate_
         args = args_cache[r]
         s = float(up.side[j])
 
+        p0 = float(up.start[j])
+
         def reaches(v):
-            return restart_max_roll(model, args, float(up.time_s[j]), s * lvl, s * v, stop_angle=a,
-                                    return_angle=lvl, max_s=model.natural_period) > a
+            return restart_max_roll(model, args, float(up.time_s[j]), s * p0, s * v, stop_angle=a,
+                                    return_angle=p0 * (1.0 - 1e-12), max_s=model.natural_period) > a
 
         lo, hi = 0.0, max(free, float(up.rate[j]))
         restarts += 1
