@@ -30,10 +30,10 @@ Rayleigh fit and the mean over the resampled upcrossings recomputed; percentile)
 Assumptions and where it fails:
 
 * "rayleigh" assumes the rate at upcrossing independent of the wave state that sets
-  v_c; on the validation model (docs/risk.md) that overestimates the rate by a factor
-  1.4 at 24 deg to 4 at 28 deg (the roll driven up by the wave has both a larger v and
-  a larger v_c), which is why "metric", keeping each pair (v_j, v_c,j), is the default;
-  the Kolmogorov-Smirnov p-value of the Rayleigh fit is returned as a diagnostic;
+  v_c, and Rayleigh at the restart sample (up to dt before the crossing); on the
+  validation model (docs/risk.md) it overestimates the rate 3 times at 24 deg and 15
+  times at 28 deg, and the Kolmogorov-Smirnov p-value of its fit (returned) is < 1e-3
+  there: "metric", keeping each pair (v_j, v_c,j), is the default;
 * "metric" assumes the upper tail of y is GPD down to y = 0 (the same extrapolation as
   EPOT, in a better-behaved variable);
 * phi_i must be high enough that upcrossings are independent events and the restart
