@@ -95,6 +95,7 @@ def assess(model: RollModel, angle: float, method: str, hours: float, output, *,
                        "upcrossings": r.count, "capsizes": b.capsize.count,
                        "dispersion_index": None if not math.isfinite(b.roll_dispersion[j]) else b.roll_dispersion[j]}
         out["capsize"] = b.capsize.to_dict()
+        out["capsize_within_record"] = b.to_dict()["capsize_within_record"]
         out["quantity"] = "upcrossings of |roll| through the angle per unit exposure"
         if curve:
             out["curve"] = [[math.degrees(a), x.per_hour, *x.interval_per_hour] for a, x in zip(BRUTE_ANGLES, rates)]

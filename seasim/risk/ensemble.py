@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from seasim.statistics.survival import first_exceedance
 from seasim.risk.brute import PoissonRate, count_record, dispersion_index, poisson_rate
 from seasim.risk.errors import RiskInputError
 from seasim.risk.roll_model import RollModel, simulate_record
@@ -90,7 +91,10 @@ def run_brute_force(model: RollModel, angles, n_realisations: int, output, *, wo
 
 @dataclasses.dataclass(frozen=True)
 class BruteForce:
-    """Brute-force rates at each angle (roll upcrossings and envelope upcrossings) and of capsize."""
+    """Brute-force rates at each angle (roll upcrossings and envelope upcrossings) and of
+    capsize; with the probability of capsize within one record's duration by the survival
+    statistics of :mod:`seasim.statistics.survival` (capsized records are failures at
+    their time, completed ones censored at their end)."""
 
     angles: np.ndarray
     roll: list
@@ -100,6 +104,7 @@ class BruteForce:
     exposure_s: float
     capsized_in_transient: int
     roll_dispersion: np.ndarray
+    capsize_within_record: object = None   # seasim.statistics.FirstExceedance
 
     def to_dict(self) -> dict:
         return {"angles_deg": np.degrees(self.angles).tolist(), "n_realisations": self.n_realisations,
@@ -107,7 +112,11 @@ class BruteForce:
                 "roll_upcrossings": [r.to_dict() for r in self.roll],
                 "envelope_upcrossings": [r.to_dict() for r in self.envelope],
                 "roll_dispersion_index": [None if not math.isfinite(d) else float(d) for d in self.roll_dispersion],
-                "capsize": self.capsize.to_dict()}
+                "capsize": self.capsize.to_dict(),
+                "capsize_within_record": None if self.capsize_within_record is None else {
+                    "probability": self.capsize_within_record.probability,
+                    "interval": list(self.capsize_within_record.interval),
+                    "method": self.capsize_within_record.interval_method}}
 
 
 def brute_force_rates(store: CaseStore, confidence: float = 0.95, realisations=None) -> BruteForce:
@@ -124,5 +133,10 @@ def brute_force_rates(store: CaseStore, confidence: float = 0.95, realisations=N
     envelope = [poisson_rate(int(env[:, j].sum()), total, confidence) for j in range(store.angles.size)]
     disp = np.array([dispersion_index(up[:, j], t) for j in range(store.angles.size)])
     cap = poisson_rate(int(d["capsized"][keep].sum()), total, confidence)
+    record_s = float(store.model_dict.get("record_s", t.max()))
+    dt = float(store.model_dict.get("dt", 1.0))
+    capsized = d["capsized"][keep]
+    km = first_exceedance(np.where(capsized, t, np.nan), t, capsized, horizon_s=record_s, confidence=confidence,
+                          tolerance_s=dt)
     return BruteForce(store.angles, roll, envelope, cap, int(keep.sum()), total,
-                      int(d["capsized_in_transient"][keep].sum()), disp)
+                      int(d["capsized_in_transient"][keep].sum()), disp, km)

@@ -59,3 +59,18 @@ def test_dispersion_index_of_poisson_counts_is_one():
     assert dispersion_index(n, np.ones(n.size)) == pytest.approx(1.0, abs=0.08)
     clustered = 3 * rng.poisson(5.0 / 3, 4000)
     assert dispersion_index(clustered, np.ones(n.size)) == pytest.approx(3.0, abs=0.3)
+
+
+def test_capsized_realisations_in_the_rates_and_survival(tmp_path):
+    # two of four records capsize: capsize rate 2 / exposure; survival within the record
+    from seasim.risk.ensemble import brute_force_rates
+    from seasim.risk.store import CaseStore
+
+    store = CaseStore(tmp_path / "c.h5", {"record_s": 100.0, "dt": 1.0}, np.array([0.1]))
+    store.write(0, {"exposure_s": np.array([100.0, 30.0, 100.0, 70.0]), "capsized": np.array([0, 1, 0, 1], bool),
+                    "capsized_in_transient": np.zeros(4, bool), "max_roll_rad": np.ones(4),
+                    "roll_upcrossings": np.ones((4, 1), int), "envelope_upcrossings": np.ones((4, 1), int)})
+    b = brute_force_rates(store)
+    assert b.capsize.count == 2 and b.capsize.per_s == pytest.approx(2 / 300.0)
+    assert b.capsize_within_record.probability == pytest.approx(0.5)
+    assert b.roll[0].per_s == pytest.approx(4 / 300.0)

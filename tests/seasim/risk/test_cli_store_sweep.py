@@ -30,6 +30,7 @@ def test_brute_json_and_extension(tmp_path, capsys):
     second = json.loads(capsys.readouterr().out)
     assert second["data"]["realisations"] == 5
     assert second["data"]["upcrossings"] >= first["data"]["upcrossings"]      # the 3 first records reused
+    assert second["capsize"]["count"] == 0 and second["capsize"]["interval_per_hour"][1] > 0
     import h5py
 
     with h5py.File(out, "r") as f:
