@@ -40,9 +40,12 @@ Assumptions and where it fails:
   mechanism beyond the data (e.g. a capsize region where the envelope no longer has a
   tail of the same shape); the GPD shape is usually < 0 for roll (a bounded tail), and
   a rate beyond the fitted endpoint u - sigma / xi is 0;
-* the envelope is a good amplitude measure for a narrow-band roll; the rate of roll
-  upcrossings of a is larger than the rate of envelope peaks by the roll half-cycles
-  per group that reach a (both sides counted);
+* the envelope is a good amplitude measure for a narrow-band roll only; the Hilbert
+  envelope of a roll with wave-frequency content runs above the roll's own peaks, so
+  the rate of envelope peaks above a is not the rate of roll upcrossings of a (on the
+  validation model of docs/risk.md the latter is 0.6 of it at 22 deg, 0.4 at 28 deg):
+  compare EPOT with brute force's envelope upcrossings, and use split-time for the rate
+  of roll upcrossings;
 * errors instead of a number: :class:`~seasim.risk.errors.TooFewEventsError` with fewer
   than ``n_min`` peaks above the lowest candidate, :class:`~seasim.risk.errors.TailNotParetoError`
   when ForwardStop rejects every candidate (no threshold with a GPD tail).
