@@ -36,6 +36,7 @@ _COMMAND_MODULES = [
     "seasim.cli.ensemble",
     "seasim.cli.polar",
     "seasim.cli.verify",
+    "seasim.cli.risk",
 ]
 
 
