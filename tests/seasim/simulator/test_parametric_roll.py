@@ -22,10 +22,21 @@ def test_kcs_roll_grows_from_one_degree_at_the_floquet_rate(demo):
     r = demo.run_case("kcs", with_severity=False, duration=250.0)
     c, y = r.check, r.cycles
     assert c.susceptible and c.frequency_condition and c.damping_condition
-    # the criteria get the simulator's damping: zeta = 0.05 of the scenario, of the
-    # critical damping on I + A44(inf) (roll damping is built after the radiation force,
-    # whatever the order of [run] forces)
-    assert c.mathieu.damping_ratio == pytest.approx(0.05, rel=1e-12)
+    # the criteria get the simulator's damping: zeta = 0.05 of the scenario is of the
+    # critical damping on I + A44(omega_n) (the natural roll frequency of the run's
+    # database); the criteria see it against I + A_inf, so it is 0.05 sqrt((I + A44(omega_n))
+    # / (I + A_inf)) there (roll damping is built after the radiation force, whatever the
+    # order of [run] forces)
+    from seasim.damping.natural_roll import natural_roll_of_ship
+    from seasim.radiation.database import cached_ship_database
+    from seasim.scenario.model import ShipSpec
+    from seasim.ship import ship_from_spec
+
+    ship = ship_from_spec(ShipSpec(hull="kcs", resolution="3k", loading="design"))
+    nat = natural_roll_of_ship(ship)
+    a_inf = float(cached_ship_database(ship)["added_mass_inf"].values[3, 3])
+    expected = 0.05 * math.sqrt(nat.virtual_inertia / (nat.dry_inertia + a_inf))
+    assert c.mathieu.damping_ratio == pytest.approx(expected, rel=1e-9)
     # growth: from 1 deg to > 10 deg in 250 s (the full run passes 10 deg near 170 s)
     assert y.initial_amplitude == pytest.approx(math.radians(1.0), rel=1e-9)
     assert y.max_amplitude > 10.0 * y.initial_amplitude
