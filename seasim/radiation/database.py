@@ -54,7 +54,7 @@ from seasim.radiation.state_space import RadiationStateSpace, damping_r2, fit_st
 from seasim.radiation.variables import DOF_NAMES, FK_CHECK_ONLY_NOTE, VARIABLES, bemio_path
 
 __all__ = ["compute_database", "write_database", "read_database", "cache_key", "cache_dirs",
-           "shipped_dir", "find_cached", "cached_ship_database", "radiation_database", "ship_radiation_database", "state_space_of",
+           "shipped_dir", "find_cached", "ship_key_inputs", "cached_ship_database", "radiation_database", "ship_radiation_database", "state_space_of",
            "refit_state_space",
            "DEFAULT_HEADINGS", "DEFAULT_N_OMEGA", "DEFAULT_RESOLUTION", "FORMAT_VERSION"]
 
@@ -364,14 +364,22 @@ def _ship_roll_frequency(mass: float, kxx: float, volume: float, gm: float, rho:
     return natural_roll(dry_inertia=mass * kxx**2, restoring=rho * g * volume * gm).omega
 
 
-def cached_ship_database(ship, *, n_omega: int = DEFAULT_N_OMEGA, g: float = G):
-    """The radiation database of ``ship`` at the default frequencies and headings if one is
-    shipped or in the user cache (same key), else None; never computes one."""
+def ship_key_inputs(ship, *, n_omega: int = DEFAULT_N_OMEGA, g: float = G):
+    """(mean pose, G, default frequencies) of ``ship``'s database: what its cache key is made
+    of besides the mesh, headings, rho and g (the frequencies start below the ship's roll
+    frequency estimate, as :func:`ship_radiation_database` computes them)."""
     lpp = ship.hull.lpp or float(np.ptp(ship.mesh.vertices[:, 0]))
     pose = MeanPose.from_draft_trim(float(ship.draft), float(ship.trim), lpp)
     cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
     omegas = default_omegas(lpp, n_omega, g, roll_frequency=_ship_roll_frequency(
         ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), g))
+    return pose, cog, omegas
+
+
+def cached_ship_database(ship, *, n_omega: int = DEFAULT_N_OMEGA, g: float = G):
+    """The radiation database of ``ship`` at the default frequencies and headings if one is
+    shipped or in the user cache (same key), else None; never computes one."""
+    pose, cog, omegas = ship_key_inputs(ship, n_omega=n_omega, g=g)
     key = cache_key(mesh_hash(ship.mesh), pose, cog, omegas, DEFAULT_HEADINGS, float(ship.rho), g)
     hit = find_cached(key, cache_dirs())
     return None if hit is None else read_database(hit)

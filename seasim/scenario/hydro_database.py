@@ -24,7 +24,7 @@ import h5py
 import numpy as np
 
 from seasim.radiation import database as db
-from seasim.radiation.bem import G, MeanPose, default_omegas, mesh_hash, wetted_surface
+from seasim.radiation.bem import G, MeanPose, mesh_hash, wetted_surface
 
 
 @dataclass(frozen=True)
@@ -57,14 +57,6 @@ def _duration(seconds: float) -> str:
     return f"{seconds:.0f} s" if seconds < 90 else f"{seconds / 60:.0f} min"
 
 
-def _key_inputs(ship):
-    lpp = ship.hull.lpp or float(np.ptp(ship.mesh.vertices[:, 0]))
-    pose = MeanPose.from_draft_trim(float(ship.draft), float(ship.trim), lpp)
-    cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
-    omegas = default_omegas(lpp, db.DEFAULT_N_OMEGA, G)
-    return pose, cog, omegas
-
-
 def solve_rate() -> tuple[float, float] | None:
     """(the largest wall time per frequency and squared panel count, the largest ratio of lid
     to wetted panels) among the shipped solves; None when none records its time."""
@@ -85,7 +77,7 @@ def solve_rate() -> tuple[float, float] | None:
 
 def database_plan(ship) -> DatabasePlan:
     """Find the database of ``ship`` (a ShipCondition), or say what computing it will take."""
-    pose, cog, omegas = _key_inputs(ship)
+    pose, cog, omegas = db.ship_key_inputs(ship)
     key = db.cache_key(mesh_hash(ship.mesh), pose, cog, omegas, db.DEFAULT_HEADINGS, float(ship.rho), G)
     loading = ship.loading_name or "scenario"
     description = (f"{ship.hull.name} {ship.hull.resolution} '{loading}' (draft {ship.draft:.2f} m, "

@@ -21,20 +21,33 @@ REPO = Path(__file__).resolve().parents[2]
 S175 = REPO / "scenarios" / "s175_sea_and_swell.toml"
 
 
-def test_repeat_period_warning_names_the_key_and_the_effective_duration():
-    scn = load_scenario(S175)
+def _s175_with_450_components(tmp_path) -> Path:
+    """The shipped S-175 scenario with a fixed [sea] components = 450 (per wave system), the
+    case the repeat-period warning is about (without the key the count follows the run)."""
+    text = S175.read_text().replace("[sea]\n", "[sea]\ncomponents = 450\nfrequency_grid = \"random-perturbed\"\n", 1)
+    path = tmp_path / "s175_450.toml"
+    path.write_text(text)
+    return path
+
+
+def test_repeat_period_warning_names_the_key_and_the_effective_duration(tmp_path):
+    scn = load_scenario(_s175_with_450_components(tmp_path))
     with pytest.warns(UserWarning) as rec:
         realisation_of(scn, duration=1200.0)
     text = " ".join(str(w.message) for w in rec)
     assert "[sea] components" in text and "n_components" not in text
     assert "duration = 1200 s" in text and f"duration = {scn.run.duration:g} s" not in text
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        realisation_of(scn)                       # 600 s < the 658 s repeat period: no warning
+    # without the key, the count follows the run: the shipped scenario's record does not
+    # repeat within its own duration, at any --duration
+    shipped = load_scenario(S175)
+    for duration in (None, 1200.0):
+        with pytest.warns(UserWarning) as rec:     # it says why it took the random-perturbed grid
+            realisation_of(shipped, duration=duration)
+        assert all("REPEATS" not in str(w.message) and "raise" not in str(w.message) for w in rec)
 
 
-def test_cli_warnings_print_the_message_only_and_waves_keys_carry_units(capsys):
-    assert main(["waves", str(S175), "--duration", "1200"]) == 0
+def test_cli_warnings_print_the_message_only_and_waves_keys_carry_units(capsys, tmp_path):
+    assert main(["waves", str(_s175_with_450_components(tmp_path)), "--duration", "1200"]) == 0
     out, err = capsys.readouterr()
     assert "seasim: warning:" in err and "[sea] components" in err
     assert ".py:" not in err and "warn(" not in err          # no Python source line

@@ -12,7 +12,7 @@ from seasim.risk.errors import RiskInputError
 from seasim.risk.sweep import sea_state_sweep
 
 ROOT = Path(__file__).resolve().parents[3]
-MODEL = ROOT / "scenarios" / "roll_1dof_hs4_tz10.toml"
+MODEL = ROOT / "scenarios" / "models" / "roll_1dof_hs4_tz10.toml"
 
 
 def test_model_file_is_shipped():
