@@ -99,12 +99,22 @@ def box_file(tmp_path_factory):
     return tmp / "ens.h5"
 
 
-def test_every_realisation_failing_exits_non_zero_with_a_summary(tmp_path, capsys):
+def test_a_ship_that_cannot_be_built_is_refused_before_any_realisation(tmp_path, capsys):
     scn = scenario_file(tmp_path, loading="no-such-loading")
     rc = cli.main(["ensemble", str(scn), "-n", "2", "--workers", "1", "-o", str(tmp_path / "e.h5"), "--no-progress"])
     err = capsys.readouterr().err
+    assert rc == 2 and "no-such-loading" in err
+    assert not (tmp_path / "e.h5").exists() and not (tmp_path / "e.h5.lock").exists()
+
+
+def test_every_realisation_failing_exits_non_zero_with_a_summary(tmp_path, capsys):
+    # a time step RK4 cannot take is refused when each realisation builds its simulation
+    scn = scenario_file(tmp_path)
+    scn.write_text(scn.read_text().replace("dt_s = 0.2", "dt_s = 5.0"))
+    rc = cli.main(["ensemble", str(scn), "-n", "2", "--workers", "1", "-o", str(tmp_path / "e.h5"), "--no-progress"])
+    err = capsys.readouterr().err
     assert rc == 1
-    assert "every realisation failed" in err and "realisations 0, 1:" in err and "no-such-loading" in err
+    assert "every realisation failed" in err and "realisations 0, 1:" in err and "beyond what RK4 can integrate" in err
     with h5py.File(tmp_path / "e.h5") as f:  # kept, with their error, for the next resume to retry
         assert all("error" in f[f"realisations/{i}"].attrs for i in "01")
     assert not (tmp_path / "e.h5.lock").exists()

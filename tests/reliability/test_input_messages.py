@@ -148,7 +148,7 @@ dt_s = 0.05
 
 
 @pytest.mark.parametrize("sea, match", [
-    ("seed = 100000000000000000000000", "larger than 2^63 - 1"),  # h5py cannot store it: refused before the run
+    ("seed = 100000000000000000000000", "must be <= 9223372036854775807 (2**63 - 1"),  # h5py cannot store it: refused before the run
     ("depth_m = 0.001", "is not deeper than the ship's draft 6 m"),
 ])
 def test_sea_settings_the_run_cannot_use(tmp_path, capsys, sea, match):

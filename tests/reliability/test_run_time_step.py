@@ -64,10 +64,12 @@ def test_dt_5_s_in_a_scenario_exits_2_and_writes_nothing(tmp_path, capsys):
     assert "dt: got 5 s" in capsys.readouterr().err
 
 
-def test_state_space_radiation_at_dt_05_is_refused_by_its_fastest_pole():
+def test_state_space_radiation_at_a_coarse_dt_is_refused_by_its_fastest_pole():
     scenario = load_scenario(MAIN_JOB)
-    coarse = dataclasses.replace(scenario, run=dataclasses.replace(scenario.run, dt=0.5))
-    with pytest.raises(TimeStepError, match=r"dt: got 0.5 s.*radiation state-space pole of the pitch-pitch"):
+    # the shipped KCS fit's fastest pole is |lambda| = 3.05 1/s: dt = 2 s puts |lambda dt| = 6.1
+    # far outside RK4's stability region (reach 2.785 on the real axis, 2.83 on the imaginary)
+    coarse = dataclasses.replace(scenario, run=dataclasses.replace(scenario.run, dt=2.0))
+    with pytest.raises(TimeStepError, match=r"dt: got 2 s.*radiation state-space pole of the"):
         simulation_of(coarse)
     # the shipped dt passes, with the pole as the limit
     sim = simulation_of(scenario, duration=1.0)
@@ -75,19 +77,19 @@ def test_state_space_radiation_at_dt_05_is_refused_by_its_fastest_pole():
     assert sim.dt <= time_scales(sim)[0].safe_dt
 
 
-def test_state_space_radiation_at_dt_05_diverges_and_is_never_a_capsize(monkeypatch):
-    """The issue's case run anyway (check switched off): the pitch-pitch memory pole at
-    |lambda| = 18.5 1/s gives |lambda dt| = 9.2, far outside RK4's region; the run must end as
-    numerical_divergence with a message, not as capsize or pitch_limit."""
+def test_state_space_radiation_at_a_coarse_dt_diverges_and_is_never_a_capsize(monkeypatch):
+    """A coarse dt run anyway (check switched off): the fastest memory pole at |lambda| =
+    3.05 1/s gives |lambda dt| = 6.1 at dt = 2 s, far outside RK4's region; the run must end
+    as numerical_divergence with a message, not as capsize or pitch_limit."""
     import seasim.simulator.time_step as time_step
 
     monkeypatch.setattr(time_step, "check_time_step", lambda sim: None)
     scenario = load_scenario(MAIN_JOB)
-    scenario = dataclasses.replace(scenario, run=dataclasses.replace(scenario.run, dt=0.5))
-    res = run_simulation(simulation_of(scenario, duration=60.0))
+    scenario = dataclasses.replace(scenario, run=dataclasses.replace(scenario.run, dt=2.0))
+    res = run_simulation(simulation_of(scenario, duration=120.0))
     assert res.event == "numerical_divergence", (res.event, res.message)
     assert res.diverged and "numerical divergence" in res.message and "not a capsize" in res.message
-    assert res.time[-1] < 60.0
+    assert res.time[-1] < 120.0
     assert res.to_dataset().attrs["event"] == "numerical_divergence"
 
 
@@ -95,11 +97,11 @@ def test_cli_exits_3_on_divergence_and_keeps_the_record(tmp_path, capsys, monkey
     import seasim.simulator.time_step as time_step
 
     monkeypatch.setattr(time_step, "check_time_step", lambda sim: None)
-    text = MAIN_JOB.read_text().replace("dt_s = 0.05", "dt_s = 0.5")
+    text = MAIN_JOB.read_text().replace("dt_s = 0.05", "dt_s = 2.0")
     path = tmp_path / "diverges.toml"
     path.write_text(text)
     out = tmp_path / "diverges.h5"
-    assert main(["run", str(path), "-o", str(out), "--no-progress", "--duration", "60"]) == 3
+    assert main(["run", str(path), "-o", str(out), "--no-progress", "--duration", "120"]) == 3
     captured = capsys.readouterr()
     assert "numerical divergence" in captured.err and "capsize " not in captured.out.replace("capsize_", "")
     from seasim.results import read_result
