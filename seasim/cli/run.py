@@ -18,7 +18,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import signal
 import sys
+import threading
 from pathlib import Path
 
 #: the first compile of the time loop: 147 s for the default forces, 3 DOF, on a loaded 2-core
@@ -109,6 +111,10 @@ def run_command(args: argparse.Namespace) -> int:
                                             "event_message": result.message},
                                extra_states=scenario.outputs.extra_states)
         write_result(ds, output)
+    if stop.presses and threading.current_thread() is threading.main_thread():
+        # the user asked to stop: the rest is reporting and exit, which a further press
+        # must not turn into a traceback (or a kill by signal) after the save
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
     summary = roll_summary(result.time, result.roll, event=result.event)
     if result.message:
         summary["event_message"] = result.message
