@@ -34,12 +34,15 @@ from seasim.kernels.hull_force import (
 from seasim.kernels.wave_components import PressureModelError, pressure_model_code
 
 
-# "auto": the vertex rule on meshes of at least VERTEX_RULE_MIN_FACES triangles, where its
-# wave-induced heave force and roll and pitch moments stay within 1 % of the edge-midpoint
-# rule's on every library hull (0.6 % at most on the 3k meshes; up to 1.7 % on the 1k ones:
-# tests/seasim/kernels/test_vertex_rule_library.py), the edge-midpoint rule below that
+# "auto": the vertex rule on meshes of at least VERTEX_RULE_MIN_FACES triangles (the 10k
+# library meshes), the edge-midpoint rule below that. On the 3k meshes the vertex rule is
+# within 0.6 % of the edge-midpoint rule upright in a wave of length L, H = L/40
+# (tests/seasim/kernels/test_vertex_rule_library.py), but on the KCS 3k heeled 5 deg in the
+# main job's 8 m wave its heave force is 1.3 % and its roll moment 1.1 % off, above the 1 %
+# a default may cost; on the 10k mesh 0.5 % and 0.35 %
+# (tests/seasim/kernels/test_froude_krylov_vertex_rule.py)
 DEFAULT_QUADRATURE = "auto"
-VERTEX_RULE_MIN_FACES = 2000
+VERTEX_RULE_MIN_FACES = 8000
 
 
 def resolved_quadrature(quadrature: str, n_faces: int) -> str:

@@ -189,7 +189,7 @@ FORCE_TABLES = {
                                 choices=PRESSURE_MODELS),
         "quadrature": Field(str, "where the pressure is evaluated: edge midpoints of the wet sub-triangles, or "
                             "vertices and waterline points (linear in between, ~2.3x fewer wave sums); auto: "
-                            "vertices on meshes of >= 2000 triangles (within 1 % of edge midpoints there), "
+                            "vertices on meshes of >= 8000 triangles (within 1 % of edge midpoints there), "
                             "edge midpoints on coarser ones", default="auto",
                             choices=("auto", "edge_midpoints", "vertices")),
     },

@@ -65,16 +65,18 @@ def differences(name):
 
 @pytest.mark.parametrize("name", available())
 def test_default_quadrature_within_one_percent(name):
-    """The default ("auto") takes the vertex rule on the 3k meshes, where it is within 1 %
-    of the edge-midpoint rule and, against the 10k mesh, no more than 1 % worse than it;
-    on the 1k meshes (up to 1.7 % apart) it keeps the edge-midpoint rule."""
+    """Upright in a wave of length L the vertex rule on the 3k meshes is within 1 % of the
+    edge-midpoint rule and, against the 10k mesh, no more than 1 % worse than it; the
+    default ("auto") still keeps the edge-midpoint rule on the 1k and 3k meshes (a heeled
+    3k hull in a steep wave is over 1 % off: test_froude_krylov_vertex_rule.py) and takes
+    the vertex rule on the 10k ones."""
     from seasim.forces.hydrostatics_froude_krylov import DEFAULT_QUADRATURE, resolved_quadrature
 
     ref10 = _wave_loads(name, "10k", "edge_midpoints")
     scale = _scale(ref10)
-    for res in ("1k", "3k"):
+    for res in ("1k", "3k", "10k"):
         rule = resolved_quadrature(DEFAULT_QUADRATURE, load_hull(name, res).mesh.n_faces)
-        assert rule == ("vertices" if res == "3k" else "edge_midpoints")
+        assert rule == ("vertices" if res == "10k" else "edge_midpoints")
     e = _wave_loads(name, "3k", "edge_midpoints")
     v = _wave_loads(name, "3k", "vertices")
     ve = np.abs(v - e).max(axis=0) / scale
