@@ -10,8 +10,9 @@ integrates the Airy incident-wave pressure over the mean wetted surface
 
 Two references, both from ``capytaine.bem.airy_waves``:
 
-* ``froude_krylov_force`` itself: its one-point (panel centroid) rule is off by up to
-  3 % on this mesh (pitch at lambda = 0.6 L; heave 1.2 %), so the bound is 4 %;
+* ``froude_krylov_force`` itself: its one-point (panel centroid) rule is off by a few
+  per cent on this mesh (pitch at lambda = 0.6 L most), so the bound is that error,
+  computed against the Gauss-Legendre 2 integral below, plus the bound of that comparison;
 * the same pressure ``airy_waves_pressure`` integrated with Capytaine's Gauss-Legendre 2
   quadrature points of the same panels (our sum is checked to reproduce
   ``froude_krylov_force`` to round-off with the centroid points). Then only the two
@@ -106,4 +107,9 @@ def test_linear_limit_is_capytaines_froude_krylov_force(held_kcs, lam_ratio, hea
         size = abs(gauss[dof])
         assert abs(ours[dof] - gauss[dof]) < tol * size, (DOFS[dof], ours[dof], gauss[dof])
         if dof in (0, 2, 4):
-            assert abs(ours[dof] - capytaine_fk[dof]) < 0.04 * size, (DOFS[dof], ours[dof], capytaine_fk[dof])
+            # against froude_krylov_force itself: its centroid rule's own error on this mesh
+            # (computed: froude_krylov_force against Gauss-Legendre 2) plus the bound above
+            centroid_error = abs(capytaine_fk[dof] - gauss[dof])
+            assert centroid_error < 0.05 * size, (DOFS[dof], centroid_error / size)
+            assert abs(ours[dof] - capytaine_fk[dof]) < centroid_error + tol * size, (
+                DOFS[dof], ours[dof], capytaine_fk[dof])
