@@ -7,9 +7,11 @@ forward-speed solution, with their ratios.
     python tools/rao_forward_speed.py --hull kcs --resolution 1k --froude 0.1 0.2 --lam 1.0 1.3
 
 Columns per (Fn, lambda/L): omega_e; the frequency-domain model
-(seasim.radiation.rao.time_domain_model_rao) with the forward-speed radiation terms
-("FD stf", the default of the radiation force models) and without them ("FD none": zero-speed
-radiation on body-axis velocities only, the model before the speed terms); Capytaine's
+(seasim.radiation.rao.time_domain_model_rao) with the forward-speed radiation terms and
+the zero-speed diffraction of the real wave at omega_0 ("FD stf": the defaults for a
+database without a speed axis), the same with the database's forward-speed diffraction
+("FD stf+fsD", where it has a speed axis), and the old model ("FD none": zero-speed
+radiation on body-axis velocities only and zero-speed diffraction at omega_e); Capytaine's
 forward-speed RAO ("cpt U": speed-dependent A, B and diffraction, 3-D, on the same mesh);
 with --time-domain the simulator (state-space memory, 1 m wave, 300 s, the last 140 s fitted
 at omega_e) and its ratio to "FD stf". Heave in m/m, pitch in deg/m; "stf/cpt" is the ratio.
@@ -121,7 +123,8 @@ def rao_rows(hull, resolution, loading, kg, database, froudes, lams, *, time_dom
             C = restoring_matrix(sim)
             row = {"fn": fn, "speed": speed, "lam": lam, "omega0": w0, "omega_e": we,
                    "stf": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed)),
-                   "none": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, speed_terms="none"))}
+                   "none": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, speed_terms="none",
+                                                        zero_speed_mapping="encounter_mapping"))}
             if fs is not None:
                 row["stf_fsd"] = np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, forward_speed=fs))
             if capytaine:

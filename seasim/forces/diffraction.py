@@ -15,21 +15,33 @@ with (X_0, Y_0) the body origin's actual horizontal position (its forward motion
 the encounter frequency appear: omega_j - k_j U cos b_j, signed) and r(t) the realisation's
 start ramp.  Each component's X, by ``speed_model``:
 
+* ``"wave_frequency"``: the zero-speed coefficient of the real incident wave, looked up at
+  its own frequency omega_j (wavenumber k_j) and heading b_j, the force oscillating at the
+  encounter frequency through the kernel's phase (the body origin moves through the wave
+  pattern).  The scattering is taken as the zero-speed one of the wave the ship actually
+  meets; no conjugation is needed for an overtaken component (omega_e < 0): the kernel's
+  phase -omega_e t already turns, so the force is continuous in U through omega_e = 0.
 * ``"encounter_mapping"``: the zero-speed coefficient looked up at the encounter frequency
   |omega_e|.  A component the ship overtakes (omega_e < 0, following and quartering seas)
   is seen in the ship's frame as the apparent wave of heading b + pi, frequency |omega_e|
   and conjugate phase: a cos(k x cos b - omega_e t + eps) = a cos(k x cos(b + pi) - |omega_e| t
-  - eps), so X = conj(X_0(|omega_e|, b + pi)).  Speed effects on the scattering itself are
-  neglected and the coefficient belongs to a wave of wavenumber omega_e^2/g, not k.
+  - eps), so X = conj(X_0(|omega_e|, b + pi)).  The coefficient belongs to a wave of
+  wavenumber omega_e^2/g, 40-60 % shorter (head seas) than the real one at Fn 0.1-0.25.
 * ``"forward_speed"``: Capytaine's forward-speed diffraction of the true incident wave
   (``seasim.radiation.forward_speed_database``: a speed axis in the database file), at the
   wave frequency omega_j and heading b_j, linear in U between the stored speeds (U = 0: the
   zero-speed coefficient), overtaken components conjugated out of the apparent-wave form;
   components outside its frequency band, or at headings it does not resolve (between two
-  stored headings further apart than the database's own step), fall back to the encounter
-  mapping (counted in the model's settings).
+  stored headings further apart than the database's own step), fall back to
+  "wave_frequency" (counted in the model's settings).
 * ``"auto"`` (default): "forward_speed" when the database holds a speed axis covering the
-  run's speed, else "encounter_mapping" (at U = 0 both are the zero-speed coefficient).
+  run's speed, else "wave_frequency" (at U = 0 all are the zero-speed coefficient).
+
+Why "wave_frequency" rather than the encounter mapping where there is no speed axis:
+against Capytaine's forward-speed diffraction on the S175 and KCS (1k meshes, Fn 0.1-0.25,
+head and following seas; ``python tools/diffraction_speed_mapping.py DB``) the coefficient
+at omega_0 is the closer of the two for the heave force and pitch moment (see
+``docs/theory/forward_speed.md`` for the numbers).
 
 Linear in omega between database frequencies; below the lowest, linear to 0 at omega = 0
 (the scattering vanishes in long waves); 0 above the highest (no diffraction is resolved
@@ -41,7 +53,7 @@ Settings: ``database`` (HDF5 path or Dataset of ``seasim.radiation.database``), 
 arrays ``omega`` (n_w,) [rad/s], ``heading`` (n_b,) [rad] in [0, pi], ``coefficients``
 (n_w, n_b, 6) complex [N/m, N m/m]; ``force_name`` picks the database variable
 (default "diffraction_force"; "froude_krylov_check_only" only for checks); ``speed_model``
-("auto", "encounter_mapping", "forward_speed"); ``forward_speed`` (a Dataset of
+("auto", "wave_frequency", "encounter_mapping", "forward_speed"); ``forward_speed`` (a Dataset of
 ``compute_forward_speed``) when the database is given as a Dataset without it.
 """
 
@@ -75,7 +87,8 @@ def kernel(t, state, params, out6, dstate):
             out6[i] += r * (x_re[j, i] * c - x_im[j, i] * s)
 
 
-SPEED_MODELS = ("auto", "encounter_mapping", "forward_speed")
+SPEED_MODELS = ("auto", "wave_frequency", "encounter_mapping", "forward_speed")
+ZERO_SPEED_MAPPINGS = ("wave_frequency", "encounter_mapping")
 
 
 def _interpolate(omega_db, heading_db, coeff, omega_e, b):
@@ -102,6 +115,24 @@ def _interpolate(omega_db, heading_db, coeff, omega_e, b):
         if mirror[j]:
             out[j] *= MIRROR_SIGN
     return out
+
+
+def zero_speed_diffraction(omega_db, heading_db, coeff, omega, omega_signed, b, mapping: str) -> np.ndarray:
+    """X (n, 6) of components of wave frequency ``omega``, signed encounter frequency
+    ``omega_signed`` (omega - k U cos b) and heading ``b`` from the zero-speed coefficients
+    ``coeff`` (n_w, n_b, 6) on (``omega_db``, ``heading_db``), in the kernel's convention
+    (Re[X a exp(i (phase + k x_0 ... - omega t))]), by ``mapping`` ("wave_frequency": at
+    omega; "encounter_mapping": at |omega_e|, overtaken components as the conjugate of the
+    apparent wave b + pi)."""
+    omega, omega_signed, b = (np.asarray(x, float) for x in (omega, omega_signed, b))
+    if mapping == "wave_frequency":
+        return _interpolate(omega_db, heading_db, coeff, omega, b)
+    if mapping != "encounter_mapping":
+        raise ValueError(f"mapping: got {mapping!r}, expected one of {list(ZERO_SPEED_MAPPINGS)}")
+    overtaken = omega_signed < 0
+    X = _interpolate(omega_db, heading_db, coeff, np.abs(omega_signed), np.where(overtaken, b + np.pi, b))
+    X[overtaken] = np.conj(X[overtaken])
+    return X
 
 
 def _covered(hd_fs, heading_db, b):
@@ -180,7 +211,8 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
                                 "(python tools/forward_speed_database.py <database> --hull ...); this one has none")
     if speed_model == "auto":
         speed_model = ("forward_speed" if fs is not None and U > 0 and U <= fs.forward_speed.values[-1] * (1 + 1e-9)
-                       else "encounter_mapping")
+                       else "wave_frequency")
+    zero_speed_mapping = "encounter_mapping" if speed_model == "encounter_mapping" else "wave_frequency"
     w = context.waves
     beta = np.arctan2(w.sin_dir, w.cos_dir)
     b = beta - mean_yaw
@@ -192,11 +224,9 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
             om_fs, hd_fs, X_fs = diffraction_at_speed(fs, _zero_speed_dataset(settings), U)
         except ForwardSpeedDatabaseError as e:
             raise ForceSettingError(f"{WHERE}{e}") from None
-    # every component by the encounter mapping first; those inside the forward-speed
+    # every component by the zero-speed mapping first; those inside the forward-speed
     # database's frequency band then from it
-    overtaken = omega_signed < 0
-    X = _interpolate(omega_db, heading_db, coeff, np.abs(omega_signed), np.where(overtaken, b + np.pi, b))
-    X[overtaken] = np.conj(X[overtaken])
+    X = zero_speed_diffraction(omega_db, heading_db, coeff, w.omega, omega_signed, b, zero_speed_mapping)
     n_speed_db = 0
     if speed_model == "forward_speed" and U > 0:
         inside = (w.omega >= om_fs[0] - 1e-12) & (w.omega <= om_fs[-1] + 1e-12) & _covered(hd_fs, heading_db, b)
@@ -204,13 +234,14 @@ def build(context: ForceContext, settings: dict, state_offset: int, *, mean_yaw:
         if n_speed_db:
             X[inside] = _interpolate(om_fs, hd_fs, X_fs, w.omega[inside], b[inside])
     else:
-        speed_model = "encounter_mapping"
+        speed_model = zero_speed_mapping
     omega_e = np.abs(omega_signed)
     X = X * w.amplitude[:, None]
     params = (np.ascontiguousarray(X.real), np.ascontiguousarray(X.imag), w.k, w.cos_dir, w.sin_dir, w.omega,
               w.phase, float(w.ramp_duration), np.ascontiguousarray(context.cg_body, dtype=float), np.zeros((3, 3)))
     return ForceModel(name="diffraction", kernel=kernel, params=params,
                       settings={"force_name": name, "n_components": int(w.n_components), "speed_model": speed_model,
+                                "zero_speed_mapping": zero_speed_mapping,
                                 "n_overtaken_components": int(np.sum(omega_signed < 0)),
                                 "n_components_from_forward_speed_database": n_speed_db,
                                 "mean_yaw_rad": float(mean_yaw), "speed_m_s": float(context.speed),

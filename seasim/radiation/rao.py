@@ -24,8 +24,10 @@ earth heave of G (up) and pitch (bow down).
    - X_FK: the linear Froude-Krylov force of the incident wave at its own frequency
      omega_0 (the pressure field of the wave does not depend on the observer; the moving
      hull meets it at omega_e) - the simulator integrates this pressure nonlinearly;
-   - X_D: the zero-speed diffraction force looked up at omega_e (the simulator's
-     encounter-frequency mapping; it belongs to a wave of wavenumber omega_e^2/g, not k_0).
+   - X_D: Capytaine's forward-speed diffraction where the database has a speed axis, else
+     the zero-speed diffraction force of the real wave at omega_0 (the diffraction force
+     model's defaults; ``zero_speed_mapping="encounter_mapping"``: looked up at omega_e, a
+     wave of wavenumber omega_e^2/g, not k_0).
 
    :func:`linearised_radiation` linearises a built radiation force model (its compiled
    kernel, by its exact Jacobian: the model is linear) into the same A(U), B(U), so the
@@ -144,7 +146,8 @@ def _check_2x2(name, a):
 
 def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 0.0, heading: float = math.pi,
                           g: float = 9.80665, coefficients=None,
-                          speed_terms: str = "salvesen_tuck_faltinsen", forward_speed=None) -> np.ndarray:
+                          speed_terms: str = "salvesen_tuck_faltinsen", forward_speed=None,
+                          zero_speed_mapping: str = "wave_frequency") -> np.ndarray:
     """(heave, pitch) complex RAO (m/m, rad/m) of the time-domain model's linearisation (model 1).
 
     ds: a radiation database (``seasim.radiation.database``) about G. mass: diag(m, I_55)
@@ -157,8 +160,15 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     forward_speed: the database's forward-speed data (``seasim.radiation.forward_speed_database``):
     the diffraction force is then Capytaine's at speed, at omega_0 (the diffraction force
     model's ``speed_model = "forward_speed"``), instead of the zero-speed one at omega_e,
-    where omega_0 is inside its frequency band (outside it, as the force model, the mapping).
+    where omega_0 is inside its frequency band (outside it, as the force model, the
+    zero-speed coefficient).
+    zero_speed_mapping: where the zero-speed diffraction is used, "wave_frequency" (at
+    omega_0, the force model's default) or "encounter_mapping" (at omega_e, the apparent
+    wave b + pi with the conjugate phase for an overtaken wave).
     """
+    if zero_speed_mapping not in ("wave_frequency", "encounter_mapping"):
+        raise RAOInputError(f"zero_speed_mapping: got {zero_speed_mapping!r}; expected 'wave_frequency' or "
+                            "'encounter_mapping'.")
     M = _check_2x2("mass", mass)
     C = _check_2x2("restoring", restoring)
     om = ds["omega"].values
@@ -181,9 +191,14 @@ def time_domain_model_rao(ds, mass, restoring, omega0: float, *, speed: float = 
     overtaken = omega0 - omega0 * omega0 / g * speed * math.cos(heading) < 0
     # an overtaken wave: the diffraction of the apparent wave (b + pi, conjugate phase), and the
     # whole excitation conjugated to the exp(-i |omega_e| t) of the response
-    X_d = ds["diffraction_force"].values[:, nearest(heading + math.pi if overtaken else heading), :]
-    X = np.array([_interp(omega0, om, X_fk[:, i]) + (np.conj(_interp(we, om, X_d[:, i])) if overtaken
-                                                      else _interp(we, om, X_d[:, i])) for i in idx])
+    if zero_speed_mapping == "encounter_mapping":
+        X_d = ds["diffraction_force"].values[:, nearest(heading + math.pi if overtaken else heading), :]
+        X = np.array([_interp(omega0, om, X_fk[:, i]) + (np.conj(_interp(we, om, X_d[:, i])) if overtaken
+                                                          else _interp(we, om, X_d[:, i])) for i in idx])
+    else:
+        # the real wave's zero-speed scattering at its own frequency, in the kernel's convention
+        X_d = ds["diffraction_force"].values[:, nearest(heading), :]
+        X = np.array([_interp(omega0, om, X_fk[:, i]) + _interp(omega0, om, X_d[:, i]) for i in idx])
     if overtaken:
         X = np.conj(X)
     if forward_speed is not None and speed > 0:

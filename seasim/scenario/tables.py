@@ -215,9 +215,10 @@ FORCE_TABLES = {
                           "of seasim bem computed about the ship's G, relative to the scenario", default="library",
                           example='"kcs-3k.h5"'),
         "speed_model": Field(str, "diffraction at speed: Capytaine's forward-speed coefficients from the database's "
-                             "speed axis, the zero-speed coefficient at the encounter frequency, or auto (the first "
-                             "when the database has it)", default="auto",
-                             choices=("auto", "encounter_mapping", "forward_speed")),
+                             "speed axis (forward_speed), the zero-speed coefficient of the real wave at its own "
+                             "frequency (wave_frequency) or at the encounter frequency (encounter_mapping), or auto "
+                             "(forward_speed when the database has it, else wave_frequency)", default="auto",
+                             choices=("auto", "wave_frequency", "encounter_mapping", "forward_speed")),
     },
     "speed_controller": {
         "time_constant_s": Field(float, "time constant of the speed loop, s", default=20.0, minimum=0.0,
