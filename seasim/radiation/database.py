@@ -276,18 +276,24 @@ def cache_dirs() -> list[Path]:
 
 
 def find_cached(key: str, dirs=None) -> Path | None:
-    """The first ``*.h5`` in ``dirs`` whose root attribute ``cache_key`` equals ``key``."""
+    """The first ``*.h5`` in ``dirs`` whose root attribute ``cache_key`` equals ``key``; in a
+    folder holding several, one without a forward-speed axis first (a copy of a database with
+    Capytaine's forward-speed diffraction added is used where a scenario names its file)."""
     for d in dirs or cache_dirs():
         if not Path(d).is_dir():
             continue
+        hits = []
         for p in sorted(Path(d).glob("*.h5")):
             try:
                 with h5py.File(p, "r") as f:
                     k = f.attrs.get("cache_key")
+                    speed_axis = "simulation_parameters/forward_speed" in f
             except OSError:
                 continue
             if (k.decode() if isinstance(k, bytes) else k) == key:
-                return p
+                hits.append((speed_axis, p))
+        if hits:
+            return min(hits, key=lambda h: h[0])[1]
     return None
 
 

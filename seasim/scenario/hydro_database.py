@@ -7,7 +7,7 @@
 A database is the ship's when its cache key matches: the mesh (so the hull and its
 resolution), the mean pose (draft, trim), G, the frequencies, the headings, rho and g
 (:func:`seasim.radiation.database.cache_key`). The files shipped in ``seasim/data/bem/``
-are the library hulls' first loading conditions on their 3k meshes; any other hull,
+are the library hulls' first loading conditions on their 3k and 1k meshes; any other hull,
 loading, resolution or G is computed once by Capytaine and kept in the user cache. The
 time of a solve is estimated from the shipped solves' own recorded wall times, scaled by
 the number of frequencies and the square of the number of panels (the cost of filling
@@ -61,7 +61,8 @@ def _key_inputs(ship):
     lpp = ship.hull.lpp or float(np.ptp(ship.mesh.vertices[:, 0]))
     pose = MeanPose.from_draft_trim(float(ship.draft), float(ship.trim), lpp)
     cog = np.array([float(ship.lcg), 0.0, float(ship.kg)])
-    omegas = default_omegas(lpp, db.DEFAULT_N_OMEGA, G)
+    omegas = default_omegas(lpp, db.DEFAULT_N_OMEGA, G, roll_frequency=db._ship_roll_frequency(
+        ship.mass, ship.kxx, ship.volume, ship.gm, float(ship.rho), G))
     return pose, cog, omegas
 
 

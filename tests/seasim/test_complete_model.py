@@ -111,11 +111,14 @@ def test_library_database_of_a_shipped_loading_is_found_and_others_are_planned(t
         kcs = ship_from_spec(load_scenario(write(tmp_path, KCS)).ship)
         kcs_1k = ship_from_spec(load_scenario(write(tmp_path, KCS.replace(
             'loading = "design"', 'loading = "design"\nresolution = "1k"'))).ship)
-    plan = database_plan(kcs)
-    assert plan.found == shipped_dir() / "kcs-3k.h5" and not plan.must_compute
-    assert "shipped with seasim" in plan.message()
-    # the 1k mesh is another mesh (and its LCB, so G, differs by 4.5 cm): a solve of its own
-    plan = database_plan(kcs_1k)
+        kcs_1k_kg = ship_from_spec(load_scenario(write(tmp_path, KCS.replace(
+            'loading = "design"', 'loading = "design"\nresolution = "1k"\nkg_m = 14.0'))).ship)
+    for ship, name in ((kcs, "kcs-3k.h5"), (kcs_1k, "kcs-1k.h5")):
+        plan = database_plan(ship)
+        assert plan.found == shipped_dir() / name and not plan.must_compute
+        assert "shipped with seasim" in plan.message()
+    # another G: a solve of its own
+    plan = database_plan(kcs_1k_kg)
     assert plan.must_compute and plan.cache_path.parent == tmp_path / "cache" / "bem"
     assert 300 < plan.n_panels < 1500 and plan.estimate_s is not None and plan.estimate_s > 0
     text = plan.message()

@@ -1,6 +1,6 @@
 """Containership databases (slow: minutes each on two cores).
 
-- the shipped KCS database matches a fresh computation with the same key;
+- each shipped library database (3k and 1k) matches a fresh computation with the same key;
 - heave and pitch coefficients of KCS converge with the panel count (1k, 3k, 10k).
 
 Run with ``pytest -m slow tests/seasim/radiation/test_containership_slow.py -s`` (``-s``
@@ -27,17 +27,19 @@ def _loading_cog(hull):
     return lc, np.array([lcg, 0.0, lc.kg])
 
 
+@pytest.mark.parametrize("resolution", ["3k", "1k"])
 @pytest.mark.parametrize("name", ["kcs", "dtc", "tanker246", "s175"])
-def test_shipped_database_matches_a_fresh_computation(name):
+def test_shipped_database_matches_a_fresh_computation(name, resolution):
     # Same key (mesh hash, pose, CG, frequencies, headings, rho, g) -> same coefficients.
     # Capytaine is deterministic on one machine, but multi-threaded BLAS/OpenMP reductions
     # may change the last digits between runs or machines: 1e-6 of each array's largest
     # magnitude is a million times the double round-off of a 3,000-panel dense solve and a
     # thousand times below any physical change (a 1 mm draft change moves A33 by ~1e-4).
     from hulls.library import load_hull
-    path = shipped_dir() / f"{name}-3k.h5"
+    path = shipped_dir() / f"{name}-{resolution}.h5"
     # the databases are part of the product: a missing one is a failure, not a skip
-    assert path.is_file(), f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name})"
+    assert path.is_file(), (f"{path.name} is not shipped (build it with tools/build_bem_databases.py {name} "
+                            f"--resolution {resolution})")
     shipped = read_database(path)
     hull = load_hull(name, shipped.attrs["resolution"])
     lc, cog = _loading_cog(hull)
