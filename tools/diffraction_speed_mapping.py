@@ -71,7 +71,7 @@ def main(argv=None) -> int:
     p.add_argument("databases", nargs="+")
     p.add_argument("--lpp", type=float, nargs="*", default=None, help="Lpp per database, m (for Fn)")
     args = p.parse_args(argv)
-    print("hull | U m/s | heading | dof | mapping | |X|/|X_cpt| min..max | rms err diffraction | "
+    print("hull | U m/s | heading | dof | mapping | |X|/|X_cpt| min..max | err / diffraction | "
           "err / excitation | overtaken/n")
     for path in args.databases:
         for r in compare(path):

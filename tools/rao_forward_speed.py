@@ -9,7 +9,8 @@ forward-speed solution, with their ratios.
 Columns per (Fn, lambda/L): omega_e; the frequency-domain model
 (seasim.radiation.rao.time_domain_model_rao) with the forward-speed radiation terms and
 the zero-speed diffraction of the real wave at omega_0 ("FD stf": the defaults for a
-database without a speed axis), the same with the database's forward-speed diffraction
+database without a speed axis), the same with the zero-speed diffraction at omega_e
+("FD stf D(we)"), the same with the database's forward-speed diffraction
 ("FD stf+fsD", where it has a speed axis), and the old model ("FD none": zero-speed
 radiation on body-axis velocities only and zero-speed diffraction at omega_e); Capytaine's
 forward-speed RAO ("cpt U": speed-dependent A, B and diffraction, 3-D, on the same mesh);
@@ -123,6 +124,8 @@ def rao_rows(hull, resolution, loading, kg, database, froudes, lams, *, time_dom
             C = restoring_matrix(sim)
             row = {"fn": fn, "speed": speed, "lam": lam, "omega0": w0, "omega_e": we,
                    "stf": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed)),
+                   "stf_we": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed,
+                                                          zero_speed_mapping="encounter_mapping")),
                    "none": np.abs(time_domain_model_rao(ds, M, C, w0, speed=speed, speed_terms="none",
                                                         zero_speed_mapping="encounter_mapping"))}
             if fs is not None:
@@ -153,7 +156,7 @@ def main(argv=None) -> int:
     rows = rao_rows(args.hull, args.resolution, args.loading, args.kg, database, args.froude, args.lam,
                     time_domain=args.time_domain, capytaine=not args.no_capytaine)
     print(f"{args.hull} {args.resolution} mesh, database {Path(database).name}, head seas; heave m/m, pitch deg/m")
-    cols = [("none", "FD none"), ("stf", "FD stf"), ("stf_fsd", "FD stf+fsD"), ("td", "TD"), ("cpt", "cpt U")]
+    cols = [("none", "FD none"), ("stf_we", "FD stf D(we)"), ("stf", "FD stf"), ("stf_fsd", "FD stf+fsD"), ("td", "TD"), ("cpt", "cpt U")]
     cols = [(k, n) for k, n in cols if k in rows[0]]
     head = "| Fn | lambda/L | omega_e | " + " | ".join(f"{n} h, p" for _, n in cols) + " |"
     ref = "cpt" if "cpt" in rows[0] else None

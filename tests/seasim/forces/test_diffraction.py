@@ -2,13 +2,15 @@
 
 1. Synthetic coefficients: one regular component, the ship held (all DOFs fixed) or towed
    at U: the recorded load is Re[X a exp(i (eps + k x_0 cos beta - omega t))] with X looked
-   up at the encounter frequency.
+   up at the wave frequency (the default without a speed axis) or at the encounter
+   frequency (``speed_model = "encounter_mapping"``).
 2. The database's own linear Froude-Krylov coefficients ("check only"), applied through
    the same force model, against the nonlinear Froude-Krylov kernel in a 5 cm wave on the
    held KCS: the same physics by two independent routes (slow; needs the database).
 """
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -46,19 +48,24 @@ def test_held_ship_gets_the_closed_form_load(box_ship):
     np.testing.assert_allclose(res.loads[:, i, 4], pitch, rtol=0, atol=1e-6 * 3e7)
 
 
-def test_towed_ship_sees_the_encounter_frequency(box_ship):
-    # X_33 = (1 + 2i) 1e6 (1 + 0.5 omega): looked up at omega_e = omega + k U in head seas,
-    # and the load oscillates at omega_e because the ship moves through the wave.
+@pytest.mark.parametrize("speed_model", ["auto", "wave_frequency", "encounter_mapping"])
+def test_towed_ship_sees_the_encounter_frequency(box_ship, speed_model):
+    # X_33 = (1 + 2i) 1e6 (1 + 0.5 omega): looked up at omega (default: no speed axis) or at
+    # omega_e = omega + k U in head seas (encounter mapping), and the load oscillates at
+    # omega_e because the ship moves through the wave.
     a, lam, U = 1.0, 120.0, 6.0
     wave = spectra.RegularWave(2 * a, length=lam).realisation()
-    sim = build_simulation(box_ship, wave, forces=BASE, force_settings={"diffraction": synthetic(0.5)}, dofs=(),
-                           speed=U, heading=math.pi, dt=0.05, duration=60.0)
+    sim = build_simulation(box_ship, wave, forces=BASE, dofs=(), speed=U, heading=math.pi, dt=0.05, duration=60.0,
+                           force_settings={"diffraction": {**synthetic(0.5), "speed_model": speed_model}})
     res = run_simulation(sim)
     w = sim.context.waves
     omega_e = w.omega[0] + w.k[0] * U
+    looked_up = omega_e if speed_model == "encounter_mapping" else w.omega[0]
+    assert sim.settings["force_settings"]["diffraction"]["speed_model"] == (
+        "encounter_mapping" if speed_model == "encounter_mapping" else "wave_frequency")
     i = res.force_names.index("diffraction")
     f = res.loads[:, i, 2]
-    expected_amp = a * abs(1.0e6 + 2.0e6j) * (1 + 0.5 * omega_e)
+    expected_amp = a * abs(1.0e6 + 2.0e6j) * (1 + 0.5 * looked_up)
     assert np.abs(f).max() == pytest.approx(expected_amp, rel=1e-3)
     spectrum = np.abs(np.fft.rfft(f * np.hanning(f.size)))
     freqs = 2 * np.pi * np.fft.rfftfreq(f.size, d=0.05)
@@ -114,7 +121,7 @@ def test_overtaken_wave_is_the_apparent_wave_of_the_opposite_heading(box_ship, r
     a, lam, U = 1.0, 40.0, 14.0
     mu = math.radians(relative_heading_deg)
     wave = spectra.RegularWave(2 * a, length=lam).realisation()
-    settings = heading_dependent()
+    settings = {**heading_dependent(), "speed_model": "encounter_mapping"}
     sim = build_simulation(box_ship, wave, forces=BASE, force_settings={"diffraction": settings}, dofs=(),
                            speed=U, heading=mu, dt=0.05, duration=40.0)
     res = run_simulation(sim)
@@ -215,3 +222,76 @@ def test_forward_speed_diffraction_falls_back_where_it_has_no_headings(box_ship)
         assert model["speed_model"] == "forward_speed"
         counts[mu_deg] = model["n_components_from_forward_speed_database"]
     assert counts == {180.0: 1, 135.0: 0}
+
+
+@pytest.mark.parametrize("relative_heading_deg", [0.0, 45.0, 315.0])
+def test_overtaken_wave_by_default_keeps_the_real_waves_coefficient(box_ship, relative_heading_deg):
+    """No speed axis, default ("wave_frequency"): an overtaken component (omega_e < 0) keeps
+    the zero-speed coefficient of the real wave, X(omega, b), and the load is
+    Re[X a exp(i (eps + k x_0 cos beta - omega t))] at the moving body origin: its phase turns
+    at omega_e < 0 by itself, with no conjugation."""
+    a, lam, U = 1.0, 40.0, 14.0
+    mu = math.radians(relative_heading_deg)
+    wave = spectra.RegularWave(2 * a, length=lam).realisation()
+    settings = heading_dependent()
+    sim = build_simulation(box_ship, wave, forces=BASE, force_settings={"diffraction": settings}, dofs=(),
+                           speed=U, heading=mu, dt=0.05, duration=40.0)
+    res = run_simulation(sim)
+    w = sim.context.waves
+    k, omega = w.k[0], w.omega[0]
+    assert omega - k * U * math.cos(mu) < -0.05                # overtaken
+    model = sim.settings["force_settings"]["diffraction"]
+    assert model["speed_model"] == "wave_frequency" and model["n_overtaken_components"] == 1
+    x0 = np.array([body_origin_pose(s, sim.cg_body) for s in res.states[:, :12]])
+    beta = math.atan2(w.sin_dir[0], w.cos_dir[0])
+    arg = w.phase[0] + k * (x0[:, 0] * math.cos(beta) + x0[:, 1] * math.sin(beta)) - omega * res.time
+    b = np.mod(mu, 2 * math.pi)
+    mirror = b > math.pi
+    b_look = 2 * math.pi - b if mirror else b
+    sign = np.array([1, -1, 1, -1, 1, -1]) if mirror else np.ones(6)
+    i = res.force_names.index("diffraction")
+    for dof in (1, 2, 4):
+        coeff = settings["coefficients"][:, :, dof]
+        X = (np.interp(b_look, settings["heading"], [np.interp(omega, settings["omega"], coeff[:, h].real)
+                                                     for h in range(7)])
+             + 1j * np.interp(b_look, settings["heading"], [np.interp(omega, settings["omega"], coeff[:, h].imag)
+                                                            for h in range(7)]))
+        expected = np.real(sign[dof] * X * a * np.exp(1j * arg))
+        np.testing.assert_allclose(res.loads[:, i, dof], expected, rtol=0, atol=1e-6 * np.abs(expected).max())
+
+
+FORWARD_SPEED_DATABASES = [Path(__file__).resolve().parents[3] / "seasim" / "data" / "bem" / n
+                           for n in ("s175-1k-kg955.h5", "kcs-1k-fwd.h5")]
+# largest error of the wave-frequency mapping's heave force and pitch moment relative to the
+# whole excitation (||X - X_cpt|| / ||X_FK + X_cpt|| over the speed axis' band) per speed and
+# heading; measured by tools/diffraction_speed_mapping.py on the shipped databases: 0.16-0.32
+# (S175), 0.21-0.51 (KCS, largest heave at Fn 0.25 in head seas); the encounter mapping's
+# 0.26-1.06. The bound is the largest measured plus 10 %: a regression of the mapping or of
+# the phase convention (a conjugate, a wrong heading) moves these errors to order 1.
+WAVE_FREQUENCY_TOLERANCE = 0.56
+
+
+@pytest.mark.parametrize("path", FORWARD_SPEED_DATABASES, ids=lambda p: p.stem)
+def test_zero_speed_diffraction_at_the_wave_frequency_against_capytaine_at_speed(path):
+    """The default zero-speed mapping (coefficient of the real wave at omega_0) against
+    Capytaine's forward-speed diffraction of the shipped speed axes in head and following seas
+    (S175: Fn 0.124, 0.25; KCS: Fn 0.1, 0.2, 0.25; in beam seas omega_e = omega_0 and the two
+    mappings are one; the pitch excitation there is too small to measure them by): its error,
+    relative to the whole wave excitation, stays within WAVE_FREQUENCY_TOLERANCE for the heave
+    force and pitch moment at every speed and heading; it is smaller than that of the encounter
+    mapping (a coefficient of a 40-60 % shorter wave) for the pitch moment in every case and
+    for the heave force in total (S175 at Fn 0.25 in following seas: 0.30 against 0.26)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "tools"))
+    from diffraction_speed_mapping import compare
+
+    rows = [r for r in compare(str(path)) if r["heading_deg"] in (0.0, 180.0)]
+    assert {r["heading_deg"] for r in rows} == {0.0, 180.0}
+    err = {(r["U"], r["heading_deg"], r["dof"], r["mapping"]): r["err_excitation"] for r in rows}
+    total = {"wave_frequency": 0.0, "encounter_mapping": 0.0}
+    for (U, b, dof, mapping), e in err.items():
+        total[mapping] += e
+        if mapping == "wave_frequency":
+            assert e < WAVE_FREQUENCY_TOLERANCE, (U, b, dof, e)
+            if dof == "pitch":
+                assert e < err[(U, b, dof, "encounter_mapping")], (U, b, e)
+    assert total["wave_frequency"] < 0.75 * total["encounter_mapping"], total
