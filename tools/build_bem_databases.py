@@ -1,10 +1,11 @@
 """Build the shipped radiation databases into seasim/data/bem/ (one command per hull).
 
-    python tools/build_bem_databases.py kcs            # also: dtc, tanker246, s175
-    python tools/build_bem_databases.py kcs --resolution 1k --n-omega 20
+    python tools/build_bem_databases.py kcs dtc tanker246 s175
+    python tools/build_bem_databases.py kcs dtc tanker246 s175 --resolution 1k
 
 Each is the hull's first loading condition (s175: "ittc") at the defaults of
-:func:`seasim.radiation.database.radiation_database` (3k mesh, 40 frequencies from the
+:func:`seasim.radiation.database.radiation_database` (3k or 1k mesh, written as
+``<hull>-<resolution>.h5``, the key ``database = "library"`` looks for; 40 frequencies from the
 lower of wavelength 8 Lpp and half the roll natural frequency up to wavelength Lpp/12,
 headings 0..180 deg every 30; the frequency-domain state-space fit). Prints the wall time.
 
