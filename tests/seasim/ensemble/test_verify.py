@@ -26,11 +26,16 @@ def test_wave_frequency_for_encounter_inverts_the_head_sea_doppler_shift(speed):
 def kcs_verification(tmp_path_factory):
     from seasim.scenario import load_scenario
 
+    # H 8 m: at 6 m the KCS at 10 kn sits at the onset of principal parametric roll (with the
+    # diffraction of the real wave at omega_0, closer to Capytaine's forward-speed heave and
+    # pitch in amplitude and phase, the roll stays below 4 deg; with the zero-speed
+    # coefficient at omega_e it grew), so the test of the criteria-vs-simulation mechanics
+    # uses a wave clearly inside the zone
     out = tmp_path_factory.mktemp("verify")
     with warnings.catch_warnings():  # coarse panels for the short wave: expected, not the point here
         warnings.simplefilter("ignore")
         v = verify_scenario(load_scenario(REPO / "scenarios" / "kcs_head_seas.toml"), encounter_ratios=[1.0, 2.5],
-                            regular_duration=100.0, n_irregular=0, wave_height=6.0,
+                            regular_duration=100.0, n_irregular=0, wave_height=8.0,
                             output_dir=out, workers=2, progress=False)
     return v, out
 
