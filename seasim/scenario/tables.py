@@ -64,6 +64,13 @@ def _int64(value):
     return None if value <= INT64_MAX else f"must be <= {INT64_MAX} (2**63 - 1: seeds are stored as 64-bit integers)"
 
 
+def _free_dofs(value):
+    if not value:
+        return 'must list at least one free DOF (e.g. ["heave", "roll", "pitch"])'
+    repeated = sorted({d for d in value if value.count(d) > 1})
+    return f"lists {repeated} more than once: list each DOF once" if repeated else None
+
+
 TOP_LEVEL = {
     "title": Field(str, "a one-line title of the scenario", default=""),
     "description": Field(str, "what the scenario is for", default=""),
@@ -173,7 +180,8 @@ RUN = {
                         maximum=1.0e6),
     "dt_s": Field(float, "fixed RK4 time step, s", default=0.1, minimum=0.0, exclusive_minimum=True,
                   maximum=10.0),
-    "dofs": Field(list, "free degrees of freedom", default=list(DOF_NAMES), item=str, choices=DOF_NAMES),
+    "dofs": Field(list, "free degrees of freedom", default=list(DOF_NAMES), item=str, choices=DOF_NAMES,
+                  check=_free_dofs),
     "initial_roll_deg": Field(float, "initial roll disturbance, deg", default=0.0, minimum=-90.0, maximum=90.0),
     "forces": Field(list, "force models summed in the equations of motion (seasim.forces), each optionally set "
                     "in a [forces.<name>] table", default=list(DEFAULT_FORCES), item=str, choices=FORCE_NAMES),

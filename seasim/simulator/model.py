@@ -113,9 +113,8 @@ def _check_dofs(dofs) -> np.ndarray:
     bad = [d for d in dofs if d not in DOF_NAMES]
     if bad:
         raise SimulationSetupError(f"dofs: got {bad}, expected names among {list(DOF_NAMES)}")
-    if not dofs:
-        raise SimulationSetupError(f"dofs: got [], expected at least one free DOF among {list(DOF_NAMES)} "
-                                   "(e.g. [\"heave\", \"roll\", \"pitch\"])")
+    # no free DOF is a held (captive) ship: the loads are recorded, the body does not move;
+    # a scenario must free at least one ([run] dofs is checked by the scenario schema)
     repeated = sorted({d for d in dofs if dofs.count(d) > 1})
     if repeated:
         raise SimulationSetupError(f"dofs: {repeated} listed more than once in {list(dofs)}; list each DOF once")

@@ -91,8 +91,8 @@ def test_duration_shorter_than_dt_is_refused(tmp_path, box_ship, capsys):
     assert not list(tmp_path.glob("*.h5"))
 
 
-@pytest.mark.parametrize("dofs, match", [("[]", r"dofs: got \[\]"),
-                                         ('["roll", "heave", "roll"]', r"\['roll'\] listed more than once")])
+@pytest.mark.parametrize("dofs, match", [("[]", r"dofs = \[\]: must list at least one free DOF"),
+                                         ('["roll", "heave", "roll"]', r"lists \['roll'\] more than once")])
 def test_empty_or_repeated_dofs_are_refused(tmp_path, capsys, dofs, match):
     import re
 
