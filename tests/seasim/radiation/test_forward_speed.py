@@ -116,7 +116,14 @@ def test_bad_speed_terms_setting_is_refused(kcs):
 def test_pitch_damping_grows_with_speed_heave_damping_does_not(kcs):
     om = kcs.omega.values
     A = kcs.added_mass.values; B = kcs.radiation_damping.values
+    # zero-speed A35 = A53 by symmetry; the database's own asymmetry is its numerical error,
+    # and the speed term U (A53 - A35) inherits it. Growth is asserted where that error is
+    # under 5 % (it is 0.03-1.1 % below 1.7 rad/s and 8.9 % at the band's top, 1.79 rad/s,
+    # lambda = L/12, where the 3k mesh no longer resolves the waves)
+    asymmetry = np.abs(A[:, 4, 2] - A[:, 2, 4]) / np.abs(A[:, 2, 4])
     for k in range(0, om.size, 3):
+        if asymmetry[k] > 0.05:
+            continue
         previous = None
         for U in [0.0] + speeds():
             A_U, B_U = model_impedance(A[k], B[k], om[k], U)
