@@ -42,9 +42,13 @@ def main(argv=None) -> int:
     p.add_argument("--n-omega", type=int, default=DEFAULT_N_OMEGA)
     p.add_argument("--refit-state-space", action="store_true",
                    help="refit the state-space models of the shipped files only (no BEM solve)")
+    p.add_argument("--era", action="store_true",
+                   help="with --refit-state-space: fit by ERA on K(t) instead of the frequency-domain fit "
+                        "(the 1k meshes' coefficients are too rough for the rational fit: S175 1k gets a "
+                        "277 1/s pitch pole from it)")
     args = p.parse_args(argv)
     if args.refit_state_space:
-        return refit(args.hulls, args.resolution)
+        return refit(args.hulls, args.resolution, fit="era" if args.era else "frequency")
     for name in args.hulls:
         t0 = time.perf_counter()
         out = shipped_dir() / f"{name}-{args.resolution}.h5"
@@ -70,7 +74,7 @@ def _key_of_library_hull(ds, name):
                      ds.heading.values, float(ds.attrs["rho_kg_m3"]), float(ds.attrs["g_m_s2"]))
 
 
-def refit(hulls, resolution) -> int:
+def refit(hulls, resolution, fit="frequency") -> int:
     for name in hulls:
         t0 = time.perf_counter()
         path = shipped_dir() / f"{name}-{resolution}.h5"
@@ -79,7 +83,7 @@ def refit(hulls, resolution) -> int:
             print(f"{name}: {path} no longer matches the library hull (cache key); rebuild it fully "
                   f"(python tools/build_bem_databases.py {name})", file=sys.stderr)
             return 1
-        ss = refit_state_space(ds)
+        ss = refit_state_space(ds, fit=fit)
         write_database(ds, path)
         print(f"{name}: {path} state space refitted in {time.perf_counter() - t0:.0f} s, orders "
               f"{ss.order[np.triu_indices(6)][ss.order[np.triu_indices(6)] > 0].tolist()}; {ss.notes}")

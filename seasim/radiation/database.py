@@ -102,13 +102,15 @@ def compute_database(mesh: HullMesh, pose: MeanPose, cog, *, omegas, headings, r
     return annotate(ds)
 
 
-def refit_state_space(ds: xr.Dataset) -> RadiationStateSpace:
+def refit_state_space(ds: xr.Dataset, *, fit: str = "frequency") -> RadiationStateSpace:
     """(Re)fit the state-space models of ``ds`` from its own A(omega), B(omega), A_inf and
-    K(t) (frequency-domain fit, see :mod:`seasim.radiation.state_space`) and store them in
-    ``ds`` in place; no BEM solve. Returns the models. With fewer than
-    ``MIN_OMEGA_FREQUENCY_FIT`` frequencies (too few for a rational fit) it falls back to ERA
-    on K(t) (R^2 target 0.999)."""
-    if ds.omega.size < MIN_OMEGA_FREQUENCY_FIT:
+    K(t) and store them in ``ds`` in place; no BEM solve. Returns the models.
+    ``fit="frequency"``: the frequency-domain fit (see :mod:`seasim.radiation.state_space`);
+    with fewer than ``MIN_OMEGA_FREQUENCY_FIT`` frequencies (too few for a rational fit), or
+    with ``fit="era"``, ERA on K(t) (R^2 target 0.999)."""
+    if fit not in ("frequency", "era"):
+        raise ValueError(f"fit: got {fit!r}; expected 'frequency' or 'era'")
+    if fit == "era" or ds.omega.size < MIN_OMEGA_FREQUENCY_FIT:
         ss = fit_state_space(ds.time.values, ds.impulse_response.values, r2_target=0.999)
     else:
         ss = fit_state_space(ds.time.values, ds.impulse_response.values, omega=ds.omega.values,
