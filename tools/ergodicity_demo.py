@@ -2,8 +2,9 @@
 Gaussian and a parametric-roll ensemble non-ergodic and non-Gaussian.
 
 Two SIMULATED ensembles of the KCS (library hull, 1k mesh, design loading), 3 DOF
-(heave, roll, pitch), nonlinear Froude-Krylov + gravity + 5 % of critical roll damping
-(no radiation: the shipped radiation database is for the 3k mesh only), JONSWAP seas
+(heave, roll, pitch), the complete model: nonlinear Froude-Krylov + gravity + 5 % of
+critical roll damping + radiation (state space, forward-speed terms) and diffraction from
+the shipped KCS 1k database, JONSWAP seas
 (400 components) realised with Rayleigh amplitudes and random phases (so that a linear response is a
 truly Gaussian process):
 
@@ -54,7 +55,8 @@ BASE = {
             "system": [{"spectrum": "jonswap", "hs_m": 1.0, "tp_s": 13.0, "gamma": 3.3}]},
     "run": {"speed_kn": 10.0, "heading_deg": 120.0, "duration_s": 900.0, "dt_s": 0.1,
             "dofs": ["heave", "roll", "pitch"], "initial_roll_deg": 2.0,
-            "forces": ["hydrostatics_froude_krylov", "gravity", "roll_damping"]},
+            "forces": ["hydrostatics_froude_krylov", "gravity", "roll_damping", "radiation_state_space",
+                       "diffraction"]},
     "forces": {"roll_damping": {"model": "fraction_of_critical", "zeta": 0.05}},
 }
 
