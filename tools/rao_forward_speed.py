@@ -40,29 +40,10 @@ def build_ship(hull: str, resolution: str, loading: str, kg: float | None):
 
 
 def restoring_matrix(sim):
-    """-d(load)/d(q), q = heave and pitch of G, central differences of the nonlinear hull force."""
-    import numpy as np
+    """The heave-pitch restoring matrix of the simulation (``seasim.radiation.rao``)."""
+    from seasim.radiation.rao import heave_pitch_restoring
 
-    from seasim.kernels.froude_krylov import rotation_matrix_zyx
-    from seasim.kernels.hull_force import HydrostaticFroudeKrylov
-    from seasim.radiation.rao import HEAVE_PITCH
-
-    hull = HydrostaticFroudeKrylov(sim.context.vertices - sim.cg_body, sim.context.faces)
-    s0 = sim.initial_state[:6].copy()
-
-    def load(dq):
-        p = s0 + dq
-        r = hull.evaluate(p, 0.0, None, reference_point=p[:3])
-        R = np.empty((3, 3))
-        rotation_matrix_zyx(p[3], p[4], p[5], R)
-        return np.r_[R.T @ r.force, R.T @ r.moment]
-
-    C = np.zeros((2, 2))
-    for b, (j, h) in enumerate(zip(HEAVE_PITCH, (1e-3, 1e-5))):
-        e = np.zeros(6)
-        e[j] = h
-        C[:, b] = -((load(e) - load(-e)) / (2 * h))[list(HEAVE_PITCH)]
-    return C
+    return heave_pitch_restoring(sim)
 
 
 def heave_pitch_simulation(ship, ds, lam_ratio, speed, *, amplitude=0.5, duration=300.0, dt=0.1, run=True,

@@ -56,9 +56,34 @@ import math
 import numpy as np
 
 __all__ = ["encounter_frequency", "time_domain_model_rao", "capytaine_forward_speed_rao", "HEAVE_PITCH",
-           "model_impedance", "linearised_radiation"]
+           "model_impedance", "linearised_radiation", "heave_pitch_restoring"]
 
 HEAVE_PITCH = (2, 4)
+
+
+def heave_pitch_restoring(sim) -> np.ndarray:
+    """The 2 x 2 heave-pitch restoring matrix -d(load)/d(q) of a prepared simulation at its
+    initial state (q = heave and pitch of G, loads in body axes about G), by central
+    differences of the nonlinear hydrostatic force on the hull mesh (steps 1 mm, 1e-5 rad)."""
+    from seasim.kernels.froude_krylov import rotation_matrix_zyx
+    from seasim.kernels.hull_force import HydrostaticFroudeKrylov
+
+    hull = HydrostaticFroudeKrylov(sim.context.vertices - sim.cg_body, sim.context.faces)
+    s0 = sim.initial_state[:6].copy()
+
+    def load(dq):
+        p = s0 + dq
+        r = hull.evaluate(p, 0.0, None, reference_point=p[:3])
+        R = np.empty((3, 3))
+        rotation_matrix_zyx(p[3], p[4], p[5], R)
+        return np.r_[R.T @ r.force, R.T @ r.moment]
+
+    C = np.zeros((2, 2))
+    for b, (j, h) in enumerate(zip(HEAVE_PITCH, (1e-3, 1e-5))):
+        e = np.zeros(6)
+        e[j] = h
+        C[:, b] = -((load(e) - load(-e)) / (2 * h))[list(HEAVE_PITCH)]
+    return C
 
 
 class RAOInputError(ValueError):

@@ -37,8 +37,6 @@ import numpy as np
 import pytest
 
 import spectra
-from seasim.kernels.froude_krylov import rotation_matrix_zyx
-from seasim.kernels.hull_force import HydrostaticFroudeKrylov
 from seasim.radiation.rao import HEAVE_PITCH, encounter_frequency, time_domain_model_rao
 from seasim.simulator import build_simulation, run_simulation
 
@@ -56,22 +54,9 @@ def read_shipped_database():
 
 def restoring_matrix(sim):
     """-d(load)/d(q) for q = heave, pitch of G about the initial state (body axes about G)."""
-    hull = HydrostaticFroudeKrylov(sim.context.vertices - sim.cg_body, sim.context.faces)
-    s0 = sim.initial_state[:6].copy()
+    from seasim.radiation.rao import heave_pitch_restoring
 
-    def load(dq):
-        p = s0 + dq
-        r = hull.evaluate(p, 0.0, None, reference_point=p[:3])
-        R = np.empty((3, 3))
-        rotation_matrix_zyx(p[3], p[4], p[5], R)
-        return np.r_[R.T @ r.force, R.T @ r.moment]
-
-    C = np.zeros((2, 2))
-    for b, (j, h) in enumerate(zip(HEAVE_PITCH, (1e-3, 1e-5))):
-        e = np.zeros(6)
-        e[j] = h
-        C[:, b] = -((load(e) - load(-e)) / (2 * h))[list(HEAVE_PITCH)]
-    return C
+    return heave_pitch_restoring(sim)
 
 
 def simulate_heave_pitch(ds, lam_ratio, radiation, speed=0.0, a=0.5):
